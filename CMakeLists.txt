@@ -1,0 +1,48 @@
+cmake_minimum_required(VERSION 3.22)
+project(waymark VERSION 0.1.0 LANGUAGES CXX)
+
+option(WAYMARK_WERROR "Treat compiler warnings as errors" OFF)
+option(WAYMARK_SANITIZE "Build with address and undefined-behaviour sanitizers" OFF)
+option(WAYMARK_BUILD_TESTS "Build the unit tests" ON)
+option(WAYMARK_BUILD_BENCH "Build the benchmarks (needs the peer libraries)" ON)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
+include(WaymarkHelpers)
+include(GNUInstallDirs)
+
+find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc imgcodecs videoio calib3d)
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(yaml-cpp REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
+find_package(CLI11 REQUIRED)
+
+if(WAYMARK_BUILD_TESTS)
+  enable_testing()
+  find_package(GTest REQUIRED)
+  include(GoogleTest)
+endif()
+
+add_subdirectory(src/waymark)
+#add_subdirectory(apps/waymark)
+if(WAYMARK_BUILD_BENCH)
+  add_subdirectory(bench)
+endif()
+
+include(CMakePackageConfigHelpers)
+install(EXPORT waymarkTargets NAMESPACE waymark:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/waymark)
+configure_package_config_file(cmake/waymarkConfig.cmake.in
+  ${CMAKE_CURRENT_BINARY_DIR}/waymarkConfig.cmake
+  INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/waymark)
+write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/waymarkConfigVersion.cmake
+  COMPATIBILITY SameMinorVersion)
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/waymarkConfig.cmake
+  ${CMAKE_CURRENT_BINARY_DIR}/waymarkConfigVersion.cmake
+  DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/waymark)
+install(DIRECTORY data/ DESTINATION ${CMAKE_INSTALL_DATADIR}/waymark OPTIONAL)

@@ -1,0 +1,5 @@
+add_executable(waymark_cli main.cc)
+set_target_properties(waymark_cli PROPERTIES OUTPUT_NAME waymark)
+target_link_libraries(waymark_cli PRIVATE waymark::waymark CLI11::CLI11)
+waymark_set_compile_options(waymark_cli)
+install(TARGETS waymark_cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

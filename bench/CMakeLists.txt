@@ -1,0 +1,1 @@
+# Benchmarks against the peers (filled by the bench work).

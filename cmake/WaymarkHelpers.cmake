@@ -1,0 +1,49 @@
+# One place that sets the standard, warnings and sanitizers for every waymark target.
+function(waymark_set_compile_options target)
+  target_compile_features(${target} PUBLIC cxx_std_20)
+  target_compile_options(${target} PRIVATE -Wall -Wextra -Wpedantic)
+  if(WAYMARK_WERROR)
+    target_compile_options(${target} PRIVATE -Werror)
+  endif()
+  if(WAYMARK_SANITIZE)
+    target_compile_options(${target} PRIVATE -fsanitize=address,undefined -fno-omit-frame-pointer
+                                             -fno-sanitize-recover=undefined)
+    target_link_options(${target} PRIVATE -fsanitize=address,undefined)
+  endif()
+endfunction()
+
+# waymark_add_module(NAME SOURCES ... DEPENDS ...)
+# Adds the library waymark_<NAME> (alias waymark::<NAME>) from the module folder. DEPENDS names
+# the waymark modules below it (DESIGN.md's order) and any external targets; nothing else is
+# linked, so a module that reaches upward fails to build.
+function(waymark_add_module name)
+  cmake_parse_arguments(ARG "" "" "SOURCES;DEPENDS" ${ARGN})
+  set(target waymark_${name})
+  add_library(${target} ${ARG_SOURCES})
+  add_library(waymark::${name} ALIAS ${target})
+  set_target_properties(${target} PROPERTIES EXPORT_NAME ${name} POSITION_INDEPENDENT_CODE ON)
+  target_include_directories(${target} PUBLIC
+    $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/src>
+    $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+  target_link_libraries(${target} PUBLIC ${ARG_DEPENDS})
+  waymark_set_compile_options(${target})
+  install(TARGETS ${target} EXPORT waymarkTargets
+    ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
+    LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
+  install(DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/waymark/${name}
+    FILES_MATCHING PATTERN "*.h" PATTERN "*_test.h" EXCLUDE)
+endfunction()
+
+# waymark_add_test(MODULE FILE [DEPENDS ...]): one gtest executable per test file, named
+# module/file in ctest.
+function(waymark_add_test module file)
+  cmake_parse_arguments(ARG "" "" "DEPENDS" ${ARGN})
+  get_filename_component(stem ${file} NAME_WE)
+  set(target test_${module}_${stem})
+  add_executable(${target} ${file})
+  target_link_libraries(${target} PRIVATE waymark::${module} ${ARG_DEPENDS} GTest::gtest GTest::gtest_main)
+  waymark_set_compile_options(${target})
+  target_compile_definitions(${target} PRIVATE WAYMARK_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  gtest_discover_tests(${target} TEST_PREFIX "${module}/${stem}." DISCOVERY_TIMEOUT 60
+    PROPERTIES ENVIRONMENT "WAYMARK_SOURCE_DIR=${PROJECT_SOURCE_DIR}")
+endfunction()

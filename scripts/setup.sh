@@ -1,0 +1,33 @@
+#!/usr/bin/env bash
+# Installs every Debian package that waymark's build, tests and benchmarks need.
+# Safe to run again; run as root (or with sudo available).
+set -euo pipefail
+
+packages=(
+  build-essential cmake pkg-config clang-format
+  libopencv-dev            # core, imgproc, imgcodecs, videoio, calib3d
+  libeigen3-dev
+  libcli11-dev
+  nlohmann-json3-dev
+  libyaml-cpp-dev
+  libgtest-dev libgmock-dev
+  libbenchmark-dev
+  opencv-doc               # real chessboard photos used by tests (examples/data)
+  libopencv-contrib-dev    # peer: OpenCV aruco (bench and comparison tests only)
+  libapriltag-dev          # peer: AprilTag 3 (bench only)
+  libmrgingham-dev         # peer: mrgingham checkerboard detector (bench only)
+)
+
+sudo_cmd=()
+if [ "$(id -u)" -ne 0 ]; then sudo_cmd=(sudo); fi
+
+missing=()
+for p in "${packages[@]}"; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+done
+if [ ${#missing[@]} -gt 0 ]; then
+  export DEBIAN_FRONTEND=noninteractive
+  "${sudo_cmd[@]}" apt-get update -q
+  "${sudo_cmd[@]}" apt-get install -y -q --no-install-recommends "${missing[@]}"
+fi
+echo "waymark setup: all packages present"

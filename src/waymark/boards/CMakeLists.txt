@@ -1,0 +1,6 @@
+waymark_add_module(boards
+  SOURCES checkerboard.cc target_spec.cc
+  DEPENDS waymark_core)
+if(WAYMARK_BUILD_TESTS)
+  waymark_add_test(boards checkerboard_test.cc)
+endif()

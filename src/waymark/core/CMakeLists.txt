@@ -1,0 +1,8 @@
+waymark_add_module(core
+  SOURCES camera.cc rigid3.cc units.cc
+  DEPENDS Eigen3::Eigen opencv_core)
+if(WAYMARK_BUILD_TESTS)
+  waymark_add_test(core camera_test.cc DEPENDS opencv_calib3d)
+  waymark_add_test(core rigid3_test.cc DEPENDS opencv_calib3d)
+  waymark_add_test(core units_test.cc)
+endif()

@@ -1,0 +1,3 @@
+add_library(waymark_localize INTERFACE)
+target_link_libraries(waymark_localize INTERFACE waymark_pose)
+install(TARGETS waymark_localize EXPORT waymarkTargets)
