@@ -1,3 +1,6 @@
-add_library(waymark_localize INTERFACE)
-target_link_libraries(waymark_localize INTERFACE waymark_pose)
-install(TARGETS waymark_localize EXPORT waymarkTargets)
+waymark_add_module(localize
+  SOURCES pose_filter.cc
+  DEPENDS waymark_core)
+if(WAYMARK_BUILD_TESTS)
+  waymark_add_test(localize pose_filter_test.cc)
+endif()

@@ -1,3 +1,6 @@
-add_library(waymark_pose INTERFACE)
-target_link_libraries(waymark_pose INTERFACE waymark_sim)
-install(TARGETS waymark_pose EXPORT waymarkTargets)
+waymark_add_module(pose
+  SOURCES planar_pose.cc
+  DEPENDS waymark_core opencv_calib3d)
+if(WAYMARK_BUILD_TESTS)
+  waymark_add_test(pose planar_pose_test.cc)
+endif()
