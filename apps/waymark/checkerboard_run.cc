@@ -1,0 +1,140 @@
+#include "checkerboard_run.h"
+
+#include <chrono>
+#include <cstdio>
+#include <ostream>
+
+#include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
+
+#include <waymark/boards/checkerboard_centre.h>
+#include <waymark/boards/checkerboard_detector.h>
+#include <waymark/core/error.h>
+#include <waymark/core/image_view.h>
+#include <waymark/io/atomic_file.h>
+#include <waymark/io/overlay.h>
+#include <waymark/io/result_writer.h>
+#include <waymark/localize/pose_filter.h>
+#include <waymark/pose/planar_pose.h>
+
+#include "checkerboard_record.h"
+
+namespace waymark::cli {
+namespace {
+
+void check_frame_size(const Camera& camera, const Frame& frame) {
+  if (camera.width_px() != frame.gray.cols || camera.height_px() != frame.gray.rows) {
+    throw InvalidArgument("the camera file is for " + std::to_string(camera.width_px()) + "x" +
+                          std::to_string(camera.height_px()) + " images but " + frame.source +
+                          " is " + std::to_string(frame.gray.cols) + "x" +
+                          std::to_string(frame.gray.rows) +
+                          "; use the calibration made at this resolution");
+  }
+}
+
+void prepare_annotate_dir(const std::filesystem::path& dir) {
+  std::error_code ec;
+  if (std::filesystem::exists(dir, ec) && !std::filesystem::is_directory(dir, ec)) {
+    throw IoError("--annotate " + dir.string() + " is a file, not a folder");
+  }
+  std::filesystem::create_directories(dir, ec);
+  if (ec) throw IoError("cannot create the folder " + dir.string() + ": " + ec.message());
+}
+
+void write_annotation(const std::filesystem::path& dir, const Frame& frame,
+                      const CheckerboardFrameReport& report, const std::optional<Camera>& camera,
+                      double axis_length_m) {
+  cv::Mat canvas;
+  if (frame.image.channels() == 3) {
+    canvas = frame.image.clone();
+  } else {
+    cv::cvtColor(frame.gray, canvas, cv::COLOR_GRAY2BGR);
+  }
+  if (report.detection) {
+    draw_numbered_points(canvas, report.detection->corners_px);
+    if (report.pose && camera) {
+      draw_axes(canvas, *camera, report.pose->camera_from_board, axis_length_m);
+    }
+    if (report.centre_px) draw_cross(canvas, *report.centre_px, cv::Scalar(0, 255, 255), 12, "centre");
+  }
+  char name[32];
+  std::snprintf(name, sizeof name, "frame_%06d.png", frame.index);
+  write_file_atomically(dir / name, [&](const std::filesystem::path& temporary) {
+    if (!cv::imwrite(temporary.string(), canvas)) {
+      throw IoError("cannot write the annotated frame " + (dir / name).string());
+    }
+  });
+}
+
+}  // namespace
+
+void run_checkerboard(FrameSource& source, const Checkerboard& board,
+                      const CheckerboardRunOptions& options, std::ostream& out,
+                      const std::function<void(const CheckerboardFrameOutcome&)>& on_frame) {
+  if (options.smooth && !options.camera) {
+    throw InvalidArgument("--smooth filters the pose and needs a camera (waymark pose)");
+  }
+  if (options.annotate_dir) prepare_annotate_dir(*options.annotate_dir);
+  const CheckerboardDetector detector(board.grid());
+  const std::vector<Eigen::Vector3d> corners_in_board = board.corners_in_board();
+  const int corner_count = board.grid().corner_count();
+  const bool with_pose = options.camera.has_value();
+  PoseFilter filter;
+  JsonLinesWriter json(out);
+  std::optional<CsvWriter> csv;
+  if (options.csv) csv.emplace(out, csv_header(corner_count, with_pose));
+
+  while (std::optional<Frame> frame = source.next()) {
+    if (options.camera) check_frame_size(*options.camera, *frame);
+    CheckerboardFrameReport report;
+    report.frame = frame->index;
+    report.source = frame->source;
+    report.time_s = frame->time_s;
+    report.target = options.target_spec;
+
+    const auto start = std::chrono::steady_clock::now();
+    report.detection = detector.detect(view_of(frame->gray));
+    report.detect_ms =
+        std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+
+    CheckerboardFrameOutcome outcome{frame->index, frame->time_s, report.detection.has_value(),
+                                     std::nullopt};
+    if (report.detection) {
+      const auto& corners_px = report.detection->corners_px;
+      report.centre_px = options.camera
+                             ? checkerboard_centre_px(board.grid(), corners_px, *options.camera)
+                             : checkerboard_centre_px(board.grid(), corners_px);
+      if (options.camera) {
+        const PlanarPose pose = solve_planar_pose(*options.camera, corners_in_board, corners_px);
+        BoardPoseReport pose_report;
+        pose_report.camera_from_board = pose.camera_from_target;
+        pose_report.reprojection_rms_px = pose.reprojection_rms_px;
+        if (options.smooth) {
+          pose_report.camera_from_board = filter.update(pose.camera_from_target, frame->time_s);
+          pose_report.smoothed = true;
+        }
+        // The origin is at the board's centre, in front of the camera whenever it is seen.
+        pose_report.centre_projected_px =
+            options.camera->project(pose_report.camera_from_board.translation_m())
+                .value_or(Eigen::Vector2d::Constant(std::numeric_limits<double>::quiet_NaN()));
+        outcome.camera_from_board = pose_report.camera_from_board;
+        report.pose = pose_report;
+      }
+    } else {
+      filter.reset();  // never carry a smoothed pose across a frame without the board
+    }
+
+    if (csv) {
+      csv->write_row(csv_row(report, corner_count, with_pose));
+    } else {
+      json.write(to_json(report));
+    }
+    if (options.annotate_dir) {
+      write_annotation(*options.annotate_dir, *frame, report, options.camera,
+                       2 * board.square_m());
+    }
+    if (on_frame) on_frame(outcome);
+  }
+}
+
+}  // namespace waymark::cli

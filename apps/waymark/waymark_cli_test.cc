@@ -1,0 +1,198 @@
+// Runs the waymark binary as a user would and reads what it prints.
+
+#include <sys/wait.h>
+
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+#include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
+
+namespace {
+
+namespace fs = std::filesystem;
+
+const fs::path kOpenCvData = "/usr/share/doc/opencv-doc/examples/data";
+
+struct Run {
+  int exit_code = -1;
+  std::string out;
+  std::string err;
+};
+
+class CliTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
+    dir_ = fs::temp_directory_path() /
+           ("waymark_cli_" + std::string(info->name()) + "_" + std::to_string(::getpid()));
+    fs::remove_all(dir_);
+    fs::create_directories(dir_);
+    ASSERT_TRUE(fs::exists(kOpenCvData / "left01.jpg"))
+        << "opencv-doc's sample photos are missing: run scripts/setup.sh";
+  }
+  void TearDown() override { fs::remove_all(dir_); }
+
+  Run run(const std::string& args) const {
+    const fs::path err_file = dir_ / "stderr.txt";
+    const std::string command =
+        std::string(WAYMARK_CLI_PATH) + " " + args + " 2>" + err_file.string();
+    Run r;
+    FILE* pipe = ::popen(command.c_str(), "r");
+    char buffer[4096];
+    std::size_t n;
+    while ((n = std::fread(buffer, 1, sizeof buffer, pipe)) > 0) r.out.append(buffer, n);
+    const int status = ::pclose(pipe);
+    r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+    std::ifstream err(err_file);
+    std::stringstream ss;
+    ss << err.rdbuf();
+    r.err = ss.str();
+    return r;
+  }
+
+  static std::vector<nlohmann::json> json_lines(const std::string& text) {
+    std::vector<nlohmann::json> lines;
+    std::istringstream in(text);
+    std::string line;
+    while (std::getline(in, line)) lines.push_back(nlohmann::json::parse(line));
+    return lines;
+  }
+
+  fs::path dir_;
+};
+
+TEST_F(CliTest, DetectOnRealPhotoPrintsOrderedCorners) {
+  const Run r = run("detect --target checkerboard:9x6:25mm " + (kOpenCvData / "left01.jpg").string());
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto lines = json_lines(r.out);
+  ASSERT_EQ(lines.size(), 1u);
+  const auto& frame = lines[0];
+  EXPECT_EQ(frame["frame"], 0);
+  EXPECT_TRUE(frame["detected"].get<bool>());
+  EXPECT_GE(frame["detect_ms"].get<double>(), 0.0);
+  ASSERT_EQ(frame["boards"].size(), 1u);
+  const auto& board = frame["boards"][0];
+  EXPECT_EQ(board["corners_px"].size(), 54u);
+  EXPECT_FALSE(board["orientation_ambiguous"].get<bool>());
+  EXPECT_EQ(board["centre_px"].size(), 2u);
+}
+
+TEST_F(CliTest, PoseWithOpenCvCalibrationFileGivesPlausibleDistance) {
+  const Run r = run("pose --camera " + (kOpenCvData / "left_intrinsics.yml").string() +
+                    " --target checkerboard:9x6:25mm " + (kOpenCvData / "left01.jpg").string() +
+                    " " + (kOpenCvData / "left02.jpg").string());
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto lines = json_lines(r.out);
+  ASSERT_EQ(lines.size(), 2u);
+  for (const auto& frame : lines) {
+    ASSERT_TRUE(frame["detected"].get<bool>());
+    const auto& board = frame["boards"][0];
+    // OpenCV's sample board (25 mm squares) was photographed at roughly 0.3-0.5 m.
+    EXPECT_GT(board["distance_m"].get<double>(), 0.2);
+    EXPECT_LT(board["distance_m"].get<double>(), 0.7);
+    EXPECT_LT(board["reprojection_rms_px"].get<double>(), 0.5);
+    EXPECT_EQ(board["quaternion_wxyz"].size(), 4u);
+    EXPECT_EQ(board["rpy_deg"].size(), 3u);
+    EXPECT_EQ(board["rvec"].size(), 3u);
+    EXPECT_EQ(board["tvec_m"].size(), 3u);
+  }
+}
+
+TEST_F(CliTest, NoBoardFrameSaysNotDetected) {
+  const Run r = run("detect --target checkerboard:9x6:25mm " + (kOpenCvData / "baboon.jpg").string());
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto lines = json_lines(r.out);
+  ASSERT_EQ(lines.size(), 1u);
+  EXPECT_FALSE(lines[0]["detected"].get<bool>());
+  EXPECT_TRUE(lines[0]["boards"].empty());
+}
+
+TEST_F(CliTest, CsvHasHeaderAndOneRowPerFrame) {
+  const Run r = run("detect --csv --target checkerboard:9x6:25mm " +
+                    (kOpenCvData / "left01.jpg").string() + " " +
+                    (kOpenCvData / "baboon.jpg").string());
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  std::istringstream in(r.out);
+  std::string header, row0, row1;
+  std::getline(in, header);
+  std::getline(in, row0);
+  std::getline(in, row1);
+  EXPECT_EQ(header.rfind("frame,source,time_s,detected", 0), 0u) << header;
+  EXPECT_NE(header.find("corner_53_y_px"), std::string::npos);
+  EXPECT_NE(row0.find(",true,"), std::string::npos);
+  EXPECT_NE(row1.find(",false,"), std::string::npos);
+}
+
+TEST_F(CliTest, AnnotateWritesOneImagePerFrame) {
+  const Run r = run("detect --target checkerboard:9x6:25mm --annotate " + (dir_ / "ann").string() +
+                    " " + (kOpenCvData / "left01.jpg").string());
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const cv::Mat image = cv::imread((dir_ / "ann" / "frame_000000.png").string());
+  ASSERT_FALSE(image.empty());
+  EXPECT_EQ(image.cols, 640);
+}
+
+TEST_F(CliTest, BadInputFailsWithAMessage) {
+  const std::string photo = (kOpenCvData / "left01.jpg").string();
+  struct Case {
+    std::string args;
+    std::string message_part;
+  };
+  const std::vector<Case> cases = {
+      {"detect --target checkerboard:9x6:25mm /nonexistent/image.png", "/nonexistent/image.png"},
+      {"detect --target checkerboard:1x6:25mm " + photo, "2x2"},
+      {"detect --target checkerboard:9x6:25 " + photo, "unit"},
+      {"pose --camera /nonexistent.yml --target checkerboard:9x6:25mm " + photo, "/nonexistent.yml"},
+      {"nosuchcommand", ""},
+  };
+  for (const Case& c : cases) {
+    const Run r = run(c.args);
+    EXPECT_NE(r.exit_code, 0) << c.args;
+    EXPECT_NE(r.err.find(c.message_part), std::string::npos) << c.args << "\n" << r.err;
+    EXPECT_EQ(r.err.find("terminate"), std::string::npos) << r.err;
+  }
+}
+
+TEST_F(CliTest, CorruptImageFailsNamingTheFile) {
+  const fs::path corrupt = dir_ / "broken.jpg";
+  std::ofstream(corrupt) << "this is not a jpeg";
+  const Run r = run("detect --target checkerboard:9x6:25mm " + corrupt.string());
+  EXPECT_NE(r.exit_code, 0);
+  EXPECT_NE(r.err.find("broken.jpg"), std::string::npos) << r.err;
+}
+
+TEST_F(CliTest, CameraOfAnotherImageSizeIsRefused) {
+  cv::Mat big;
+  cv::resize(cv::imread((kOpenCvData / "left01.jpg").string()), big, cv::Size(1280, 960));
+  const fs::path image = dir_ / "big.png";
+  cv::imwrite(image.string(), big);
+  const Run r = run("pose --camera " + (kOpenCvData / "left_intrinsics.yml").string() +
+                    " --target checkerboard:9x6:25mm " + image.string());
+  EXPECT_NE(r.exit_code, 0);
+  EXPECT_NE(r.err.find("640x480"), std::string::npos) << r.err;
+}
+
+TEST_F(CliTest, DemoTracksTheWholeSequenceWithinTheAccuracyPromise) {
+  const Run r = run("demo --out " + (dir_ / "demo").string());
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto lines = json_lines(r.out);
+  ASSERT_EQ(lines.size(), 90u);
+  for (const auto& frame : lines) {
+    ASSERT_TRUE(frame["detected"].get<bool>());
+    EXPECT_TRUE(frame["boards"][0]["smoothed"].get<bool>());
+  }
+  EXPECT_TRUE(fs::exists(dir_ / "demo" / "frame_000089.png"));
+  EXPECT_NE(r.err.find("90 of 90 frames detected"), std::string::npos) << r.err;
+  // The distance shrinks from 3 m to 0.5 m along the sequence.
+  EXPECT_NEAR(lines.front()["boards"][0]["distance_m"].get<double>(), 3.0, 0.1);
+  EXPECT_NEAR(lines.back()["boards"][0]["distance_m"].get<double>(), 0.5, 0.05);
+}
+
+}  // namespace
