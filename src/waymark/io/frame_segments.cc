@@ -1,0 +1,180 @@
+#include <waymark/io/internal/frame_segments.h>
+
+#include <chrono>
+#include <cmath>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include <opencv2/core.hpp>
+#include <opencv2/imgcodecs.hpp>
+#include <opencv2/videoio.hpp>
+#include <opencv2/videoio/registry.hpp>
+
+#include <waymark/core/error.h>
+
+namespace waymark::internal {
+namespace {
+
+class ImageSegment : public Segment {
+ public:
+  ImageSegment(std::vector<std::filesystem::path> images, double images_fps)
+      : images_(std::move(images)), images_fps_(images_fps) {}
+
+  bool skip() override {
+    if (position_ >= images_.size()) return false;
+    ++position_;
+    return true;
+  }
+
+  std::optional<Frame> read() override {
+    if (position_ >= images_.size()) return std::nullopt;
+    const std::filesystem::path& path = images_[position_];
+    Frame frame;
+    try {
+      // ANYCOLOR keeps gray images gray and gives BGR otherwise, always 8-bit, with the EXIF
+      // orientation applied as every image viewer does.
+      frame.image = cv::imread(path.string(), cv::IMREAD_ANYCOLOR);
+    } catch (const cv::Exception&) {
+      frame.image.release();
+    }
+    if (frame.image.empty()) {
+      throw IoError("image '" + path.string() +
+                    "' cannot be read: it is corrupt, truncated, not readable by this user or "
+                    "not an image OpenCV can decode; replace or remove it");
+    }
+    frame.source = path.string();
+    frame.time_s = static_cast<double>(position_) / images_fps_;
+    ++position_;
+    return frame;
+  }
+
+ private:
+  std::vector<std::filesystem::path> images_;
+  double images_fps_;
+  std::size_t position_ = 0;
+};
+
+// One backend when OpenCV has it, rather than trying them all: FFmpeg reads nearly every
+// video container and reports real timestamps, V4L2 drives every Linux camera. Trying every
+// backend (GStreamer, image sequences, FireWire, ...) on an input that cannot be opened takes
+// most of a second, floods the log and leaks memory inside some of them.
+int preferred_backend(const std::vector<cv::VideoCaptureAPIs>& available,
+                      cv::VideoCaptureAPIs wanted) {
+  for (const cv::VideoCaptureAPIs api : available) {
+    if (api == wanted) return wanted;
+  }
+  return cv::CAP_ANY;
+}
+
+class VideoSegment : public Segment {
+ public:
+  // Check opened() before use. cv::VideoCapture is opened in place: it is not safely movable.
+  explicit VideoSegment(std::filesystem::path path) : path_(std::move(path)) {
+    try {
+      capture_.open(path_.string(),
+                    preferred_backend(cv::videoio_registry::getStreamBackends(), cv::CAP_FFMPEG));
+    } catch (const cv::Exception&) {
+      capture_.release();
+    }
+    if (capture_.isOpened()) fps_ = capture_.get(cv::CAP_PROP_FPS);
+  }
+
+  bool opened() const { return capture_.isOpened(); }
+
+  bool skip() override {
+    if (!capture_.grab()) return false;
+    ++frame_number_;
+    return true;
+  }
+
+  std::optional<Frame> read() override {
+    Frame frame;
+    if (!capture_.read(frame.image) || frame.image.empty()) return std::nullopt;
+    frame.source = path_.string() + "#" + std::to_string(frame_number_);
+    frame.time_s = timestamp_s();
+    ++frame_number_;
+    return frame;
+  }
+
+ private:
+  // The container's timestamp of the frame just read. Backends that do not report one give
+  // 0 (or garbage) for every frame; then the nominal frame rate stands in.
+  double timestamp_s() const {
+    const double ms = capture_.get(cv::CAP_PROP_POS_MSEC);
+    const bool reported = std::isfinite(ms) && ms >= 0 && (ms > 0 || frame_number_ == 0);
+    if (reported) return ms / 1000.0;
+    return fps_ > 0 ? frame_number_ / fps_ : 0.0;
+  }
+
+  cv::VideoCapture capture_;
+  std::filesystem::path path_;
+  double fps_ = 0;
+  int frame_number_ = 0;
+};
+
+class CameraSegment : public Segment {
+ public:
+  explicit CameraSegment(int device) : name_("camera:" + std::to_string(device)) {
+    try {
+      capture_.open(device,
+                    preferred_backend(cv::videoio_registry::getCameraBackends(), cv::CAP_V4L2));
+    } catch (const cv::Exception&) {
+      capture_.release();
+    }
+    if (!capture_.isOpened()) {
+      throw IoError(name_ +
+                    " cannot be opened; check that it is connected and not in use by another "
+                    "program");
+    }
+    opened_ = std::chrono::steady_clock::now();
+  }
+
+  bool skip() override {
+    grab();
+    return true;
+  }
+
+  std::optional<Frame> read() override {
+    Frame frame;
+    frame.time_s = grab();
+    if (!capture_.retrieve(frame.image) || frame.image.empty()) throw stopped();
+    frame.source = name_;
+    return frame;
+  }
+
+ private:
+  // Grabs a frame and returns when, so the time is that of the exposure's arrival, not of the
+  // later decoding.
+  double grab() {
+    if (!capture_.grab()) throw stopped();
+    return std::chrono::duration<double>(std::chrono::steady_clock::now() - opened_).count();
+  }
+
+  IoError stopped() const {
+    return IoError(name_ + " stopped delivering frames; check that it is still connected");
+  }
+
+  cv::VideoCapture capture_;
+  std::string name_;
+  std::chrono::steady_clock::time_point opened_;
+};
+
+}  // namespace
+
+std::unique_ptr<Segment> make_image_segment(std::vector<std::filesystem::path> images,
+                                            double images_fps) {
+  return std::make_unique<ImageSegment>(std::move(images), images_fps);
+}
+
+std::unique_ptr<Segment> open_video_segment(const std::filesystem::path& video) {
+  auto segment = std::make_unique<VideoSegment>(video);
+  if (!segment->opened()) return nullptr;
+  return segment;
+}
+
+std::unique_ptr<Segment> open_camera_segment(int device) {
+  return std::make_unique<CameraSegment>(device);
+}
+
+}  // namespace waymark::internal
