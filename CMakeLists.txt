@@ -26,7 +26,6 @@ find_package(CLI11 REQUIRED)
 if(WAYMARK_BUILD_TESTS)
   enable_testing()
   find_package(GTest REQUIRED)
-  include(GoogleTest)
 endif()
 
 add_subdirectory(src/waymark)

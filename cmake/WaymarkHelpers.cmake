@@ -34,8 +34,9 @@ function(waymark_add_module name)
     FILES_MATCHING PATTERN "*.h" PATTERN "*_test.h" EXCLUDE)
 endfunction()
 
-# waymark_add_test(MODULE FILE [DEPENDS ...]): one gtest executable per test file, named
-# module/file in ctest.
+# waymark_add_test(MODULE FILE [DEPENDS ...]): one gtest executable per test file, registered
+# as one ctest named module/file (STYLE.md). One process per file rather than per test case:
+# every process pays OpenCV's start-up, which dominates under the sanitizers.
 function(waymark_add_test module file)
   cmake_parse_arguments(ARG "" "" "DEPENDS" ${ARGN})
   get_filename_component(stem ${file} NAME_WE)
@@ -44,6 +45,5 @@ function(waymark_add_test module file)
   target_link_libraries(${target} PRIVATE waymark::${module} ${ARG_DEPENDS} GTest::gtest GTest::gtest_main)
   waymark_set_compile_options(${target})
   target_compile_definitions(${target} PRIVATE WAYMARK_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-  gtest_discover_tests(${target} TEST_PREFIX "${module}/${stem}." DISCOVERY_TIMEOUT 60
-    PROPERTIES ENVIRONMENT "WAYMARK_SOURCE_DIR=${PROJECT_SOURCE_DIR}")
+  add_test(NAME ${module}/${stem} COMMAND ${target})
 endfunction()

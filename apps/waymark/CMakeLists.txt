@@ -20,6 +20,5 @@ if(WAYMARK_BUILD_TESTS)
   target_compile_definitions(test_cli_waymark_cli_test PRIVATE
     WAYMARK_CLI_PATH="$<TARGET_FILE:waymark_cli>" WAYMARK_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   add_dependencies(test_cli_waymark_cli_test waymark_cli)
-  gtest_discover_tests(test_cli_waymark_cli_test TEST_PREFIX "cli/waymark_cli_test."
-                       DISCOVERY_TIMEOUT 60)
+  add_test(NAME cli/waymark_cli_test COMMAND test_cli_waymark_cli_test)
 endif()

@@ -1,6 +1,6 @@
 #include "checkerboard_record.h"
 
-#include <cstdio>
+#include <waymark/io/result_writer.h>
 
 namespace waymark::cli {
 namespace {
@@ -8,12 +8,6 @@ namespace {
 nlohmann::json to_array(const Eigen::Vector2d& v) { return {v.x(), v.y()}; }
 nlohmann::json to_array(const Eigen::Vector3d& v) { return {v.x(), v.y(), v.z()}; }
 nlohmann::json to_array(const Eigen::Vector4d& v) { return {v[0], v[1], v[2], v[3]}; }
-
-std::string number(double value) {
-  char buffer[32];
-  std::snprintf(buffer, sizeof buffer, "%.9g", value);
-  return buffer;
-}
 
 constexpr const char* kPoseColumns[] = {
     "rvec_x",      "rvec_y",      "rvec_z",       "tvec_x_m",   "tvec_y_m",
@@ -70,35 +64,35 @@ std::vector<std::string> csv_header(int corner_count, bool with_pose) {
 std::vector<std::string> csv_row(const CheckerboardFrameReport& report, int corner_count,
                                  bool with_pose) {
   std::vector<std::string> row = {std::to_string(report.frame), report.source,
-                                  number(report.time_s), report.detection ? "true" : "false",
-                                  number(report.detect_ms)};
+                                  csv_number(report.time_s), report.detection ? "true" : "false",
+                                  csv_number(report.detect_ms)};
   const std::size_t width = csv_header(corner_count, with_pose).size();
   if (!report.detection) {
     row.resize(width);
     return row;
   }
   row.push_back(report.detection->orientation_ambiguous ? "true" : "false");
-  row.push_back(report.centre_px ? number(report.centre_px->x()) : "");
-  row.push_back(report.centre_px ? number(report.centre_px->y()) : "");
+  row.push_back(report.centre_px ? csv_number(report.centre_px->x()) : "");
+  row.push_back(report.centre_px ? csv_number(report.centre_px->y()) : "");
   if (with_pose) {
     if (report.pose) {
       const Rigid3& t = report.pose->camera_from_board;
-      for (double v : t.rvec()) row.push_back(number(v));
-      for (double v : t.translation_m()) row.push_back(number(v));
-      for (double v : t.quaternion_wxyz()) row.push_back(number(v));
-      for (double v : t.rpy_deg()) row.push_back(number(v));
-      row.push_back(number(t.translation_m().norm()));
-      row.push_back(number(report.pose->centre_projected_px.x()));
-      row.push_back(number(report.pose->centre_projected_px.y()));
-      row.push_back(number(report.pose->reprojection_rms_px));
+      for (double v : t.rvec()) row.push_back(csv_number(v));
+      for (double v : t.translation_m()) row.push_back(csv_number(v));
+      for (double v : t.quaternion_wxyz()) row.push_back(csv_number(v));
+      for (double v : t.rpy_deg()) row.push_back(csv_number(v));
+      row.push_back(csv_number(t.translation_m().norm()));
+      row.push_back(csv_number(report.pose->centre_projected_px.x()));
+      row.push_back(csv_number(report.pose->centre_projected_px.y()));
+      row.push_back(csv_number(report.pose->reprojection_rms_px));
       row.push_back(report.pose->smoothed ? "true" : "false");
     } else {
       row.resize(row.size() + std::size(kPoseColumns));
     }
   }
   for (const auto& c : report.detection->corners_px) {
-    row.push_back(number(c.x()));
-    row.push_back(number(c.y()));
+    row.push_back(csv_number(c.x()));
+    row.push_back(csv_number(c.y()));
   }
   return row;
 }
