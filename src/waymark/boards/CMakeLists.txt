@@ -1,7 +1,17 @@
 waymark_add_module(boards
   SOURCES checkerboard.cc checkerboard_centre.cc target_spec.cc
-  DEPENDS waymark_core)
+          checkerboard_detector.cc
+          internal/board_orientation.cc
+          internal/corner_grid.cc
+          internal/corner_refinement.cc
+          internal/point_buckets.cc
+          internal/saddle_candidates.cc
+          internal/x_junction.cc
+  DEPENDS waymark_core opencv_imgproc)
+
 if(WAYMARK_BUILD_TESTS)
   waymark_add_test(boards checkerboard_test.cc)
   waymark_add_test(boards checkerboard_centre_test.cc)
+  waymark_add_test(boards checkerboard_detector_test.cc)
+  waymark_add_test(boards checkerboard_detector_photos_test.cc DEPENDS opencv_calib3d opencv_imgcodecs)
 endif()

@@ -1,0 +1,122 @@
+// The detector on real photos: OpenCV's sample calibration images (opencv-doc, installed by
+// scripts/setup.sh) with a 9x6 board, and natural photos that show no board.
+
+#include <waymark/boards/checkerboard_detector.h>
+
+#include <algorithm>
+#include <filesystem>
+#include <string>
+
+#include <gtest/gtest.h>
+#include <opencv2/calib3d.hpp>
+#include <opencv2/imgcodecs.hpp>
+
+namespace waymark {
+namespace {
+
+const std::string kDataDir = "/usr/share/doc/opencv-doc/examples/data/";
+
+cv::Mat load(const std::string& name) {
+  const std::string path = kDataDir + name;
+  if (!std::filesystem::exists(path)) {
+    ADD_FAILURE() << path << " is missing: install opencv-doc by running scripts/setup.sh";
+    return {};
+  }
+  return cv::imread(path, cv::IMREAD_GRAYSCALE);
+}
+
+std::vector<std::string> board_photos() {
+  std::vector<std::string> names;
+  for (int k = 1; k <= 14; ++k) {
+    if (k == 10) continue;  // the sample set has no left10.jpg
+    names.push_back((k < 10 ? "left0" : "left") + std::to_string(k) + ".jpg");
+  }
+  return names;
+}
+
+cv::Size gray_size() { return cv::Size(640, 480); }  // every leftNN.jpg
+
+// Mean grey of the printed square between corners (col, row) and (col + 1, row + 1).
+double square_grey(const cv::Mat& gray, const std::vector<Eigen::Vector2d>& corners, int cols,
+                   int col, int row) {
+  const Eigen::Vector2d centre =
+      0.25 * (corners[row * cols + col] + corners[row * cols + col + 1] +
+              corners[(row + 1) * cols + col] + corners[(row + 1) * cols + col + 1]);
+  return gray.at<std::uint8_t>(static_cast<int>(std::lround(centre.y())),
+                               static_cast<int>(std::lround(centre.x())));
+}
+
+// Against cv::findChessboardCornersSB with CALIB_CB_NORMALIZE_IMAGE: of the flag sets tried it
+// is the fastest that finds the board in all 13 photos (CALIB_CB_ACCURACY also finds all 13
+// but takes three times as long and its corners calibrate no better; CALIB_CB_EXHAUSTIVE
+// loses left05). One test, so that OpenCV's slow detector runs once per photo.
+TEST(CheckerboardDetectorPhotos, FindsTheBoardInEverySamplePhotoLikeOpenCv) {
+  const CheckerboardGrid grid{9, 6};
+  const CheckerboardDetector detector(grid);
+  std::vector<cv::Point3f> board;
+  for (int row = 0; row < grid.rows; ++row) {
+    for (int col = 0; col < grid.cols; ++col) board.emplace_back(col, row, 0);
+  }
+  std::vector<std::vector<cv::Point3f>> board_points;
+  std::vector<std::vector<cv::Point2f>> ours, opencv;
+  double sum_mean = 0;
+  for (const std::string& name : board_photos()) {
+    const cv::Mat gray = load(name);
+    ASSERT_FALSE(gray.empty()) << name;
+    const auto found = detector.detect(view_of(gray));
+    ASSERT_TRUE(found) << name;
+    ASSERT_EQ(found->corners_px.size(), 54u) << name;
+    EXPECT_FALSE(found->orientation_ambiguous) << name;
+    // Our order follows the print: the square between corners 0 and 10 is black and its
+    // neighbour along the first row white, in every photo.
+    EXPECT_LT(square_grey(gray, found->corners_px, 9, 0, 0) + 40,
+              square_grey(gray, found->corners_px, 9, 1, 0))
+        << name;
+
+    std::vector<cv::Point2f> reference;
+    ASSERT_TRUE(
+        cv::findChessboardCornersSB(gray, cv::Size(9, 6), reference, cv::CALIB_CB_NORMALIZE_IMAGE))
+        << name;
+    std::vector<cv::Point2f> mine;
+    for (const Eigen::Vector2d& c : found->corners_px) mine.emplace_back(c.x(), c.y());
+    // OpenCV may start at either end; compare in the order that fits.
+    if (cv::norm(mine[0] - reference[0]) > cv::norm(mine[0] - reference[53])) {
+      std::reverse(reference.begin(), reference.end());
+    }
+    double mean = 0;
+    for (int k = 0; k < 54; ++k) mean += cv::norm(mine[k] - reference[k]) / 54;
+    EXPECT_LT(mean, 0.3) << name;
+    sum_mean += mean;
+    board_points.push_back(board);
+    ours.push_back(mine);
+    opencv.push_back(reference);
+  }
+  EXPECT_LT(sum_mean / ours.size(), 0.2);
+
+  // The two corner sets differ by about 0.15 px; calibrating the camera from each tells which
+  // is the more consistent one (the lower reprojection error).
+  cv::Mat camera, distortion;
+  std::vector<cv::Mat> rvecs, tvecs;
+  const double ours_rms =
+      cv::calibrateCamera(board_points, ours, gray_size(), camera, distortion, rvecs, tvecs);
+  const double opencv_rms =
+      cv::calibrateCamera(board_points, opencv, gray_size(), camera, distortion, rvecs, tvecs);
+  EXPECT_LE(ours_rms, opencv_rms);
+  EXPECT_LT(ours_rms, 0.2);
+}
+
+TEST(CheckerboardDetectorPhotos, NoBoardInNaturalPhotos) {
+  const CheckerboardDetector detector({9, 6});
+  const CheckerboardDetector small({4, 3});
+  for (const std::string name :
+       {"baboon.jpg", "fruits.jpg", "building.jpg", "home.jpg", "messi5.jpg", "starry_night.jpg",
+        "aero1.jpg", "smarties.png", "HappyFish.jpg", "orange.jpg", "butterfly.jpg"}) {
+    const cv::Mat gray = load(name);
+    ASSERT_FALSE(gray.empty()) << name;
+    EXPECT_FALSE(detector.detect(view_of(gray))) << name;
+    EXPECT_FALSE(small.detect(view_of(gray))) << name;
+  }
+}
+
+}  // namespace
+}  // namespace waymark

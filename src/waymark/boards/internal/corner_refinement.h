@@ -1,0 +1,37 @@
+#pragma once
+// Sub-pixel location of a checkerboard corner at full resolution: the point that best fits
+// the edge lines through it, in the manner of Foerstner & Guelch, "A fast operator for
+// detection and precise location of distinct points, corners and centres of circular
+// features", ISPRS 1987. Every image gradient g_i at pixel x_i is perpendicular to the edge
+// line through x_i, and every edge line near an X-junction passes through the corner c, so c
+// minimises sum_i w_i (g_i . (c - x_i))^2: a 2x2 linear system. The Gaussian weights w_i are
+// centred on the current estimate and the fit is iterated. Around a true X-junction the
+// gradient field is point-symmetric, so anti-aliasing and blur cancel and the estimate is
+// unbiased; the window is sized to the local square so that no other corner's edges enter it.
+// For the same reason the junction's own gradients average to zero over the window, so their
+// weighted mean is uneven lighting (a gradient, a hot spot) and is subtracted before the fit.
+
+#include <optional>
+
+#include <Eigen/Core>
+
+#include <waymark/core/image_view.h>
+
+namespace waymark::internal {
+
+constexpr int kMaxRefinementHalfWindowPx = 32;
+
+struct CornerRefinementOptions {
+  // The fit uses pixels within this distance (a round window) of the estimate; 1..32.
+  int half_window_px = 4;
+  int max_iterations = 8;
+  double convergence_px = 0.01;  // stop when an iteration moves the estimate less than this
+};
+
+// The refined corner, or nullopt when the fit is degenerate (no two edge directions) or the
+// estimate leaves the window it started in.
+std::optional<Eigen::Vector2d> refine_corner(const GrayImageView& image,
+                                             const Eigen::Vector2d& initial_px,
+                                             const CornerRefinementOptions& options);
+
+}  // namespace waymark::internal

@@ -1,0 +1,115 @@
+#include <waymark/boards/internal/saddle_candidates.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <cstring>
+
+namespace waymark::internal {
+namespace {
+
+constexpr int kStep = 2;                // finite-difference spacing in pixels
+constexpr int kTestedPerCandidate = 2;  // response maxima ring-tested per candidate kept
+
+// 4 * R for row y (x in [kStep, width - kStep)). Float arithmetic: the loop vectorises with
+// the baseline x86-64 instruction set, which has no packed 32-bit integer multiply.
+void saddle_response_row(const GrayImageView& image, int y, float* out) {
+  const std::uint8_t* up = image.row(y - kStep);
+  const std::uint8_t* mid = image.row(y);
+  const std::uint8_t* down = image.row(y + kStep);
+  for (int x = kStep; x < image.width - kStep; ++x) {
+    const float centre2 = 2.0f * mid[x];
+    const float fxx = static_cast<float>(mid[x + kStep] + mid[x - kStep]) - centre2;
+    const float fyy = static_cast<float>(down[x] + up[x]) - centre2;
+    const float fxy2 = static_cast<float>(down[x + kStep] + up[x - kStep]) -
+                       static_cast<float>(down[x - kStep] + up[x + kStep]);
+    // fxy2 is twice the diagonal difference, which balances the axis-aligned and the 45-degree
+    // X-junction: both give 4*contrast^2.
+    out[x] = fxy2 * fxy2 - 4.0f * fxx * fyy;
+  }
+}
+
+}  // namespace
+
+std::vector<SaddleCandidate> find_saddle_candidates(const GrayImageView& smoothed,
+                                                    double min_contrast, double ring_radius_px,
+                                                    int max_candidates) {
+  std::vector<SaddleCandidate> candidates;
+  struct Maximum {
+    int x, y;
+    float response;
+  };
+  std::vector<Maximum> maxima;
+  const int border = std::max(kStep + 1, static_cast<int>(std::ceil(ring_radius_px)) + 1);
+  const int width = smoothed.width, height = smoothed.height;
+  if (width <= 2 * border + 2 || height <= 2 * border + 2) return candidates;
+
+  // A sharp X-junction of contrast C gives 4R = 4C^2; blur lowers it. Demanding a quarter of
+  // the sharp response at the minimum contrast keeps blurred corners and drops most texture.
+  const float threshold = static_cast<float>(min_contrast * min_contrast);
+
+  // Rolling rows (three each) of responses and of their horizontal 3-maxima: a pixel is a
+  // local maximum when it equals the maximum of the three 3-maxima above, at and below it.
+  // Every step is a branch-free loop the compiler vectorises; only the sparse flags are
+  // scanned with branches.
+  const std::size_t w = static_cast<std::size_t>(width);
+  std::vector<float> rows(3 * w, 0), row_maxima(3 * w, 0);
+  std::vector<std::uint8_t> flags(w + 8, 0);
+  auto response_of = [&](int y) { return rows.data() + (y % 3) * w; };
+  auto maxima_of = [&](int y) { return row_maxima.data() + (y % 3) * w; };
+  auto compute_row = [&](int y) {
+    float* r = response_of(y);
+    saddle_response_row(smoothed, y, r);
+    float* m = maxima_of(y);
+    for (int x = border - 1; x <= width - border; ++x) {
+      m[x] = std::max(r[x - 1], std::max(r[x], r[x + 1]));
+    }
+  };
+  compute_row(border - 1);
+  compute_row(border);
+  for (int y = border; y < height - border; ++y) {
+    compute_row(y + 1);
+    const float* here = response_of(y);
+    const float* above = maxima_of(y - 1);
+    const float* middle = maxima_of(y);
+    const float* below = maxima_of(y + 1);
+    for (int x = border; x < width - border; ++x) {
+      const float neighbourhood = std::max(above[x], std::max(middle[x], below[x]));
+      flags[x] = static_cast<std::uint8_t>((here[x] >= threshold) & (here[x] >= neighbourhood));
+    }
+    int last_x = -2;
+    for (int x = border; x < width - border; x += 8) {
+      std::uint64_t block;
+      std::memcpy(&block, flags.data() + x, sizeof block);
+      if (block == 0) continue;
+      for (int k = x; k < std::min(x + 8, width - border); ++k) {
+        // One pixel per plateau: skip a maximum right next to the previous one.
+        if (!flags[k] || k == last_x + 1) continue;
+        maxima.push_back({k, y, here[k]});
+        last_x = k;
+      }
+    }
+  }
+  // The ring test costs far more than the response: in heavy texture only the strongest
+  // maxima are tested.
+  const std::size_t tested = static_cast<std::size_t>(kTestedPerCandidate) * max_candidates;
+  if (maxima.size() > tested) {
+    std::nth_element(maxima.begin(), maxima.begin() + tested, maxima.end(),
+                     [](const Maximum& a, const Maximum& b) { return a.response > b.response; });
+    maxima.resize(tested);
+  }
+  for (const Maximum& m : maxima) {
+    const Eigen::Vector2d position(m.x, m.y);
+    if (auto junction = classify_x_junction(smoothed, position, ring_radius_px, min_contrast)) {
+      candidates.push_back({position, *junction});
+    }
+  }
+  std::sort(candidates.begin(), candidates.end(),
+            [](const SaddleCandidate& a, const SaddleCandidate& b) {
+              return a.junction.contrast > b.junction.contrast;
+            });
+  if (static_cast<int>(candidates.size()) > max_candidates) candidates.resize(max_candidates);
+  return candidates;
+}
+
+}  // namespace waymark::internal
