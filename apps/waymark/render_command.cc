@@ -28,8 +28,9 @@ void add_render_command(CLI::App& app) {
       "render", "Render a synthetic scene file into images and exact ground truth (JSON)");
   render->add_option("scene", options->scene, "Scene file (YAML); see examples/scenes/README.md")
       ->required();
-  render->add_option("-o,--out", options->out_folder,
-                     "Output folder (created if missing): frame_NNNN.png and ground_truth.json")
+  render
+      ->add_option("-o,--out", options->out_folder,
+                   "Output folder (created if missing): frame_NNNN.png and ground_truth.json")
       ->required();
   render->add_option("--seed", options->seed,
                      "Noise seed, overriding the scene file's (frame i uses seed + i)");
@@ -37,8 +38,8 @@ void add_render_command(CLI::App& app) {
     const RenderSummary summary =
         render_scene_file(options->scene, options->out_folder, options->seed);
     std::cout << "rendered " << summary.frames << " frame" << (summary.frames == 1 ? "" : "s")
-              << " into " << options->out_folder << "; ground truth: "
-              << summary.ground_truth.string() << "\n";
+              << " into " << options->out_folder
+              << "; ground truth: " << summary.ground_truth.string() << "\n";
   });
 }
 

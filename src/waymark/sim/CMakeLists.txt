@@ -1,3 +1,20 @@
-add_library(waymark_sim INTERFACE)
-target_link_libraries(waymark_sim INTERFACE waymark_boards)
-install(TARGETS waymark_sim EXPORT waymarkTargets)
+waymark_add_module(sim
+  SOURCES
+    ground_truth_json.cc
+    internal/background.cc
+    internal/image_effects.cc
+    internal/pixel_sampler.cc
+    internal/placed_target.cc
+    internal/ray_grid.cc
+    internal/yaml_fields.cc
+    renderer.cc
+    scene.cc
+    scene_file.cc
+    target_print_from_spec.cc
+  DEPENDS waymark_boards waymark_io waymark_core opencv_imgproc opencv_imgcodecs yaml-cpp
+          nlohmann_json::nlohmann_json)
+if(WAYMARK_BUILD_TESTS)
+  waymark_add_test(sim renderer_test.cc)
+  waymark_add_test(sim ray_grid_test.cc)
+  waymark_add_test(sim scene_file_test.cc)
+endif()

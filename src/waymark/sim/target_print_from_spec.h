@@ -1,0 +1,21 @@
+#pragma once
+// The one place that turns a target spec string (as scene files and the CLI write them) into
+// the printable image the renderer textures a plane with. Marker and board specs are added
+// here as their modules arrive; everything downstream only sees TargetPrint.
+
+#include <string_view>
+
+#include <waymark/core/target_print.h>
+
+namespace waymark {
+
+// Print pixels per checkerboard square. Nearest-neighbour texturing keeps square edges exact at
+// any resolution, so this only needs to be a whole number of pixels per square.
+inline constexpr int kCheckerboardPrintPxPerSquare = 8;
+
+// "checkerboard:9x6:25mm" -> the board with a one-square white quiet zone on every side, its
+// inner corners as keypoints (boards/checkerboard.h gives their order). Throws InvalidArgument
+// naming the spec and the forms accepted when the text is no known target.
+TargetPrint target_print_from_spec(std::string_view spec);
+
+}  // namespace waymark
