@@ -29,7 +29,7 @@ if(WAYMARK_BUILD_TESTS)
 endif()
 
 add_subdirectory(src/waymark)
-#add_subdirectory(apps/waymark)
+add_subdirectory(apps/waymark)
 if(WAYMARK_BUILD_BENCH)
   add_subdirectory(bench)
 endif()

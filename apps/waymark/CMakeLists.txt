@@ -5,6 +5,7 @@ add_executable(waymark_cli
   demo_command.cc
   detect_command.cc
   pose_command.cc
+  print_command.cc
   render_command.cc)
 set_target_properties(waymark_cli PROPERTIES OUTPUT_NAME waymark)
 target_link_libraries(waymark_cli PRIVATE waymark::waymark CLI11::CLI11 nlohmann_json::nlohmann_json)

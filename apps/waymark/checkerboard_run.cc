@@ -1,6 +1,7 @@
 #include "checkerboard_run.h"
 
 #include <chrono>
+#include <limits>
 #include <cstdio>
 #include <ostream>
 
@@ -97,8 +98,10 @@ void run_checkerboard(FrameSource& source, const Checkerboard& board,
     report.detect_ms =
         std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
 
-    CheckerboardFrameOutcome outcome{frame->index, frame->time_s, report.detection.has_value(),
-                                     std::nullopt};
+    CheckerboardFrameOutcome outcome;
+    outcome.frame_index = frame->index;
+    outcome.time_s = frame->time_s;
+    outcome.detected = report.detection.has_value();
     if (report.detection) {
       const auto& corners_px = report.detection->corners_px;
       report.centre_px = options.camera
@@ -118,6 +121,7 @@ void run_checkerboard(FrameSource& source, const Checkerboard& board,
             options.camera->project(pose_report.camera_from_board.translation_m())
                 .value_or(Eigen::Vector2d::Constant(std::numeric_limits<double>::quiet_NaN()));
         outcome.camera_from_board = pose_report.camera_from_board;
+        outcome.measured_camera_from_board = pose.camera_from_target;
         report.pose = pose_report;
       }
     } else {

@@ -4,12 +4,14 @@
 // record per frame (JSON lines or CSV) and optionally an annotated image per frame.
 
 #include <filesystem>
+#include <functional>
 #include <iosfwd>
 #include <optional>
 #include <string>
 
 #include <waymark/boards/checkerboard.h>
 #include <waymark/core/camera.h>
+#include <waymark/core/rigid3.h>
 #include <waymark/io/frame_source.h>
 
 namespace waymark::cli {
@@ -27,7 +29,8 @@ struct CheckerboardFrameOutcome {
   int frame_index = 0;
   double time_s = 0;
   bool detected = false;
-  std::optional<Rigid3> camera_from_board;  // filtered when smoothing
+  std::optional<Rigid3> camera_from_board;           // filtered when smoothing
+  std::optional<Rigid3> measured_camera_from_board;  // this frame's own solve, never filtered
 };
 
 // Runs the loop over every frame of `source`, writing records to `out`. Throws waymark::Error

@@ -10,6 +10,7 @@ namespace waymark::cli {
 void add_detect_command(CLI::App& app);
 void add_pose_command(CLI::App& app);
 void add_render_command(CLI::App& app);
+void add_print_command(CLI::App& app);
 void add_demo_command(CLI::App& app);
 
 }  // namespace waymark::cli

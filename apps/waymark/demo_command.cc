@@ -14,6 +14,7 @@
 
 #include <waymark/boards/checkerboard.h>
 #include <waymark/core/camera.h>
+#include <waymark/core/error.h>
 #include <waymark/core/rigid3.h>
 #include <waymark/io/frame_source.h>
 #include <waymark/sim/renderer.h>
@@ -81,11 +82,35 @@ class DemoSource : public FrameSource {
   int index_ = 0;
 };
 
-double median(std::vector<double> values) {
-  if (values.empty()) return std::nan("");
-  std::sort(values.begin(), values.end());
-  return values[values.size() / 2];
-}
+// Pose error against the ground truth, relative to the distance for translation.
+class PoseErrors {
+ public:
+  void add(const Rigid3& estimate, const Rigid3& truth) {
+    translation_percent_.push_back(
+        100 * (estimate.translation_m() - truth.translation_m()).norm() /
+        truth.translation_m().norm());
+    rotation_deg_.push_back(rotation_angle_between_rad(estimate, truth) * 180 / std::numbers::pi);
+  }
+  void print(const char* what) const {
+    std::fprintf(stderr,
+                 "demo: %s vs ground truth: translation error median %.2f %% / max %.2f %% of "
+                 "the distance, rotation error median %.2f deg / max %.2f deg\n",
+                 what, median(translation_percent_), max(translation_percent_),
+                 median(rotation_deg_), max(rotation_deg_));
+  }
+
+ private:
+  static double median(std::vector<double> values) {
+    if (values.empty()) return std::nan("");
+    std::sort(values.begin(), values.end());
+    return values[values.size() / 2];
+  }
+  static double max(const std::vector<double>& values) {
+    return values.empty() ? std::nan("") : *std::max_element(values.begin(), values.end());
+  }
+  std::vector<double> translation_percent_;
+  std::vector<double> rotation_deg_;
+};
 
 }  // namespace
 
@@ -106,32 +131,20 @@ void add_demo_command(CLI::App& app) {
     options.annotate_dir = *out_dir;
 
     int detected = 0;
-    std::vector<double> relative_translation_errors;
-    std::vector<double> rotation_errors_deg;
+    PoseErrors measured_errors;
+    PoseErrors smoothed_errors;
     run_checkerboard(source, board, options, std::cout, [&](const CheckerboardFrameOutcome& o) {
       if (!o.detected) return;
       ++detected;
       const Rigid3 truth = camera_from_board_at(o.time_s);
-      const double distance_m = truth.translation_m().norm();
-      relative_translation_errors.push_back(
-          (o.camera_from_board->translation_m() - truth.translation_m()).norm() / distance_m);
-      rotation_errors_deg.push_back(rotation_angle_between_rad(*o.camera_from_board, truth) *
-                                    180.0 / std::numbers::pi);
+      measured_errors.add(*o.measured_camera_from_board, truth);
+      smoothed_errors.add(*o.camera_from_board, truth);
     });
-    std::fprintf(stderr,
-                 "demo: %d of %d frames detected; smoothed pose vs ground truth: translation "
-                 "error median %.2f %% / max %.2f %% of the distance, rotation error median "
-                 "%.2f deg / max %.2f deg; annotated frames in %s/\n",
-                 detected, kFrames, 100 * median(relative_translation_errors),
-                 100 * (relative_translation_errors.empty()
-                            ? 0.0
-                            : *std::max_element(relative_translation_errors.begin(),
-                                                relative_translation_errors.end())),
-                 median(rotation_errors_deg),
-                 rotation_errors_deg.empty()
-                     ? 0.0
-                     : *std::max_element(rotation_errors_deg.begin(), rotation_errors_deg.end()),
-                 out_dir->c_str());
+    std::fprintf(stderr, "demo: %d of %d frames detected, board from 3 m to 0.5 m\n", detected,
+                 kFrames);
+    measured_errors.print("per-frame pose");
+    smoothed_errors.print("smoothed pose ");
+    std::fprintf(stderr, "demo: annotated frames in %s/\n", out_dir->c_str());
     if (detected < kFrames) {
       throw Error("the demo lost the board in " + std::to_string(kFrames - detected) +
                   " frames; this is a bug, please report it");

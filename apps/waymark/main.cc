@@ -17,6 +17,7 @@ constexpr AddCommand kCommands[] = {
     waymark::cli::add_detect_command,
     waymark::cli::add_pose_command,
     waymark::cli::add_render_command,
+    waymark::cli::add_print_command,
     waymark::cli::add_demo_command,
 };
 

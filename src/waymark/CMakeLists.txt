@@ -1,6 +1,7 @@
 # Modules in DESIGN.md's layering order: each links only the ones above it.
 add_subdirectory(core)
 add_subdirectory(io)
+add_subdirectory(markers)
 add_subdirectory(boards)
 add_subdirectory(sim)
 add_subdirectory(pose)
@@ -10,6 +11,6 @@ add_subdirectory(localize)
 add_library(waymark_all INTERFACE)
 add_library(waymark::waymark ALIAS waymark_all)
 set_target_properties(waymark_all PROPERTIES EXPORT_NAME waymark)
-target_link_libraries(waymark_all INTERFACE waymark_core waymark_io waymark_boards waymark_sim
-                                            waymark_pose waymark_localize)
+target_link_libraries(waymark_all INTERFACE waymark_core waymark_io waymark_markers waymark_boards
+                                            waymark_sim waymark_pose waymark_localize)
 install(TARGETS waymark_all EXPORT waymarkTargets)

@@ -1,5 +1,6 @@
 waymark_add_module(boards
   SOURCES checkerboard.cc checkerboard_centre.cc target_spec.cc
+          checkerboard_sheet.cc
           checkerboard_detector.cc
           internal/board_orientation.cc
           internal/corner_grid.cc
@@ -7,11 +8,13 @@ waymark_add_module(boards
           internal/point_buckets.cc
           internal/saddle_candidates.cc
           internal/x_junction.cc
-  DEPENDS waymark_core opencv_imgproc)
+  DEPENDS waymark_core opencv_imgproc
+          waymark_io)
 
 if(WAYMARK_BUILD_TESTS)
   waymark_add_test(boards checkerboard_test.cc)
   waymark_add_test(boards checkerboard_centre_test.cc)
+  waymark_add_test(boards checkerboard_sheet_test.cc)
   waymark_add_test(boards checkerboard_detector_test.cc)
   waymark_add_test(boards checkerboard_detector_photos_test.cc DEPENDS opencv_calib3d opencv_imgcodecs)
 endif()

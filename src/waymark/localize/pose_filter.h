@@ -20,12 +20,13 @@ struct PoseFilterOptions {
   // Cutoff at rest, Hz. Lower = steadier still pose, slower to follow slow motion. Default 0.5.
   double min_cutoff_hz = 0.5;
   // How fast the cutoff rises with translation speed, Hz per (m/s). Higher = less lag when the
-  // target moves, more jitter left in motion. Default 20: at 0.5 m/s the cutoff is ~10.5 Hz.
-  double translation_speed_gain_hz_per_mps = 20;
-  // The same for rotation, Hz per (rad/s). Default 10.
-  double rotation_speed_gain_hz_per_radps = 10;
-  // Cutoff of the low-pass on the speed estimate itself, Hz. Default 1 (the paper's value).
-  double speed_cutoff_hz = 1.0;
+  // target moves, more jitter left in motion. Default 30: at 0.5 m/s the cutoff is 15.5 Hz.
+  double translation_speed_gain_hz_per_mps = 30;
+  // The same for rotation, Hz per (rad/s). Default 30.
+  double rotation_speed_gain_hz_per_radps = 30;
+  // Cutoff of the low-pass on the speed estimate itself, Hz. Lower = steadier cutoff at rest,
+  // slower to notice that motion started. Default 0.7 (the paper suggests 1).
+  double speed_cutoff_hz = 0.7;
   // A measurement arriving later than this after the previous one restarts the filter, s.
   double max_gap_s = 0.5;
   // Throws InvalidArgument naming the first field that is not positive and finite.

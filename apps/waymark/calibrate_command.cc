@@ -1,0 +1,87 @@
+// waymark calibrate --target checkerboard:COLSxROWS:SQUARE INPUT... -o camera.yml
+// Calibrates the camera's intrinsics from views of a checkerboard: JSON summary on stdout, a
+// readable report and progress on stderr, the camera file (and coverage picture) on disk.
+
+#include <iostream>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include <waymark/boards/target_spec.h>
+#include <waymark/calib/calibration_files.h>
+#include <waymark/calib/calibration_report.h>
+#include <waymark/io/frame_source.h>
+
+#include "commands.h"
+
+namespace waymark::cli {
+
+void add_calibrate_command(CLI::App& app) {
+  struct Args {
+    std::string target;
+    std::vector<std::string> inputs;
+    std::string output;
+    std::string model = "k1k2p1p2k3";
+    int every = 1;
+    std::string ros_file;
+    std::string camera_name = "camera";
+    bool keep_outliers = false;
+  };
+  auto args = std::make_shared<Args>();
+  CLI::App* cmd = app.add_subcommand(
+      "calibrate", "Calibrate the camera's intrinsics from images or a video of a checkerboard");
+  cmd->add_option("--target", args->target,
+                  "checkerboard:COLSxROWS:SQUARE, COLSxROWS inner corners, e.g. "
+                  "checkerboard:9x6:25mm")
+      ->required();
+  cmd->add_option("inputs", args->inputs, "image files, folders of images or video files")
+      ->required();
+  cmd->add_option("-o,--output", args->output,
+                  "camera file to write (OpenCV FileStorage: .yml, .xml or .json); the coverage "
+                  "picture is written beside it as <name>_coverage.png")
+      ->required();
+  cmd->add_option("--model", args->model,
+                  "distortion model: k1k2, k1k2p1p2k3 (default) or rational (k1..k6, p1, p2)");
+  cmd->add_option("--every", args->every, "use every N-th frame (thins out a video; default 1)");
+  cmd->add_option("--ros", args->ros_file, "also write a ROS camera_info YAML file");
+  cmd->add_option("--camera-name", args->camera_name, "camera_name in the ROS file");
+  cmd->add_flag("--keep-outliers", args->keep_outliers,
+                "keep every view instead of dropping those with outlying reprojection error");
+  cmd->callback([args] {
+    const Checkerboard board = parse_checkerboard_spec(args->target);
+    ImageCalibrationOptions options;
+    options.calibration.model = parse_distortion_model(args->model);
+    options.calibration.outliers.enabled = !args->keep_outliers;
+    CalibrationOutputs outputs;
+    outputs.camera_file = args->output;
+    if (!args->ros_file.empty()) outputs.ros_file = args->ros_file;
+    outputs.camera_name = args->camera_name;
+    FrameSourceOptions source_options;
+    source_options.every = args->every;
+    const std::unique_ptr<FrameSource> source = open_frame_source(args->inputs, source_options);
+    // One status line on stderr, rewritten in place; ended before anything else is printed.
+    bool progress_shown = false;
+    const auto show_progress = [&](const DetectionProgress& progress) {
+      std::cerr << "\rdetecting: " << progress.frames_read << " frames, " << progress.views_found
+                << " with the board" << std::flush;
+      progress_shown = true;
+    };
+    const ImageCalibration calibration = [&] {
+      try {
+        return calibrate_and_save(*source, board, options, outputs, show_progress);
+      } catch (...) {
+        if (progress_shown) std::cerr << "\n";  // the error message gets a line of its own
+        throw;
+      }
+    }();
+    if (progress_shown) std::cerr << "\n";
+    write_calibration_report(std::cerr, calibration);
+    std::cerr << "wrote " << outputs.camera_file.string() << ", "
+              << coverage_image_path(outputs.camera_file).string();
+    if (outputs.ros_file) std::cerr << ", " << outputs.ros_file->string();
+    std::cerr << "\n";
+    std::cout << calibration_json(calibration).dump(2) << "\n";
+  });
+}
+
+}  // namespace waymark::cli

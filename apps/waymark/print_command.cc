@@ -1,0 +1,102 @@
+// waymark print --target SPEC -o FILE [--ids LIST] [--page fit|a4|letter] [--dpi N]: writes a
+// marker, a sheet of markers or a checkerboard at exact physical size as SVG, PDF or PNG (chosen
+// by FILE's extension). The layouts are documented in markers/marker_sheet.h and
+// boards/checkerboard_sheet.h, the formats in io/vector_page.h.
+
+#include <iostream>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include <waymark/boards/checkerboard_sheet.h>
+#include <waymark/boards/target_spec.h>
+#include <waymark/core/error.h>
+#include <waymark/core/units.h>
+#include <waymark/io/vector_page.h>
+#include <waymark/markers/marker_sheet.h>
+#include <waymark/markers/marker_spec.h>
+
+#include "commands.h"
+
+namespace waymark::cli {
+namespace {
+
+struct PrintOptions {
+  std::string target;
+  std::string out_file;
+  std::string ids;
+  std::string page = "fit";
+  int dpi = 300;
+};
+
+MarkerSheet marker_sheet_for(const PrintOptions& options, const Paper& paper) {
+  const MarkerSpec spec = parse_marker_spec(options.target);
+  const std::vector<int> ids =
+      options.ids.empty() ? std::vector<int>{spec.id} : parse_id_list(options.ids, *spec.family);
+  MarkerSheetOptions sheet_options;
+  sheet_options.side_m = spec.side_m;
+  sheet_options.paper = paper;
+  return marker_sheet(*spec.family, ids, sheet_options);
+}
+
+CheckerboardSheet checkerboard_sheet_for(const PrintOptions& options, const Paper& paper) {
+  if (!options.ids.empty()) {
+    throw InvalidArgument("--ids applies to marker targets, not to '" + options.target + "'");
+  }
+  return checkerboard_sheet(parse_checkerboard_spec(options.target), paper);
+}
+
+void run_print(const PrintOptions& options) {
+  const Paper paper = parse_paper(options.page);
+  const PageWriteOptions write_options{options.dpi};
+  write_options.validate();
+  VectorPage page;
+  std::string what;
+  if (options.target.starts_with("marker:")) {
+    const MarkerSheet sheet = marker_sheet_for(options, paper);
+    page = sheet.page;
+    what =
+        std::to_string(sheet.markers.size()) + " marker" + (sheet.markers.size() == 1 ? "" : "s");
+  } else if (options.target.starts_with("checkerboard:")) {
+    page = checkerboard_sheet_for(options, paper).page;
+    what = "checkerboard";
+  } else {
+    throw InvalidArgument("target '" + options.target +
+                          "' is not printable; expected marker:FAMILY:ID:SIDE (e.g. "
+                          "marker:aruco_4x4_50:0:50mm) or checkerboard:COLSxROWS:SQUARE (e.g. "
+                          "checkerboard:9x6:25mm)");
+  }
+  write_vector_page(options.out_file, page, write_options);
+  std::cout << "wrote " << options.out_file << " (" << what << ", page "
+            << format_length(page.width_m) << " x " << format_length(page.height_m)
+            << "); print at 100 % scale, not fit-to-page\n";
+}
+
+}  // namespace
+
+void add_print_command(CLI::App& app) {
+  auto options = std::make_shared<PrintOptions>();
+  CLI::App* print = app.add_subcommand(
+      "print", "Write a marker, a sheet of markers or a checkerboard at exact size (SVG/PDF/PNG)");
+  print
+      ->add_option("--target", options->target,
+                   "marker:FAMILY:ID:SIDE or checkerboard:COLSxROWS:SQUARE (inner corners)")
+      ->required();
+  print
+      ->add_option("-o,--out", options->out_file,
+                   "Output file; .svg, .pdf or .png picks the format. Replaced only once complete")
+      ->required();
+  print->add_option("--ids", options->ids,
+                    "Markers only: ids to lay out on one sheet instead of the spec's id, e.g. 0-5 "
+                    "or 0,3,7-9");
+  print
+      ->add_option("--page", options->page,
+                   "Paper: fit (just big enough), a4 or letter (centred, 10 mm margins)")
+      ->capture_default_str();
+  print
+      ->add_option("--dpi", options->dpi, "PNG resolution in dots per inch (written into the file)")
+      ->capture_default_str();
+  print->callback([options] { run_print(*options); });
+}
+
+}  // namespace waymark::cli

@@ -1,0 +1,62 @@
+#pragma once
+// The benchmark's problems: rendered frames with a board and exact ground truth, and frames
+// without one (rendered clutter and natural photos), all reproducible from one seed.
+
+#include <cstdint>
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+#include <opencv2/core/mat.hpp>
+
+#include <waymark/boards/checkerboard.h>
+
+namespace waymark::bench {
+
+struct Frame {
+  cv::Mat gray;        // CV_8UC1
+  std::string source;  // "render #12 d=1.43m tilt=37deg" or the photo's file name
+  // The inner corners in the board's printed order (index = row * cols + col); empty for a
+  // frame without a board.
+  std::vector<Eigen::Vector2d> truth_px;
+  double min_square_px = 0;  // min_square_side_px of the truth; 0 without a board
+
+  bool has_board() const { return !truth_px.empty(); }
+};
+
+struct BoardSetSpec {
+  CheckerboardGrid grid;
+  double square_m = 0.025;
+  int width_px = 640;
+  int height_px = 480;
+  int count = 0;
+  std::uint64_t seed = 0;
+};
+
+// `count` frames, each one board of `grid` with all inner corners inside the image, at 0.3-3 m
+// (log-uniform, so near and far are equally represented), 0-60 degrees tilt about a random axis
+// in the board plane, any in-plane rotation, anywhere in the image; with random lighting
+// (gain, offset, gradient, contrast, sometimes a specular hot spot), Gaussian or motion blur,
+// sensor noise, JPEG compression, and a background that is procedural clutter (50%), one of
+// `photos` (30%) or uniform grey (20%). Camera: 70 degrees horizontal field of view, no
+// distortion. Placements whose checkered area leaves the image are redrawn (50 tries per
+// distance and tilt, then a new distance), which thins out the nearest distances for boards that
+// cannot fit there.
+std::vector<Frame> render_board_frames(const BoardSetSpec& spec,
+                                       const std::vector<std::filesystem::path>& photos);
+
+// Frames without a board at the given size: `rendered_count` rendered procedural backgrounds
+// (with the same lighting/blur/noise variation as the board frames) followed by every photo in
+// `photos`, converted to grey, scaled to cover the size and centre-cropped.
+std::vector<Frame> make_empty_frames(int width_px, int height_px, int rendered_count,
+                                     const std::vector<std::filesystem::path>& photos,
+                                     std::uint64_t seed);
+
+// OpenCV's sample photos that show no checkerboard (left*/right*, chessboard.png, board.jpg,
+// sudoku.png and the like are left out), in /usr/share/doc/opencv-doc/examples/data. Throws
+// IoError naming the missing file and scripts/setup.sh when one is not there.
+std::vector<std::filesystem::path> natural_photos();
+
+}  // namespace waymark::bench

@@ -1,0 +1,189 @@
+// waymark_bench_checkerboard: accuracy and speed of waymark's checkerboard detector against
+// OpenCV (findChessboardCorners, with and without FAST_CHECK; findChessboardCornersSB) and
+// mrgingham, on the same seeded synthetic frames. See bench/README.md.
+
+#include <algorithm>
+#include <cstdint>
+#include <exception>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include <CLI/CLI.hpp>
+#include <nlohmann/json.hpp>
+#include <opencv2/core.hpp>
+#include <opencv2/imgcodecs.hpp>
+
+#include <waymark/core/error.h>
+#include <waymark/io/atomic_file.h>
+
+#include "frame_set.h"
+#include "method.h"
+#include "report.h"
+#include "runner.h"
+
+namespace waymark::bench {
+namespace {
+
+struct Resolution {
+  int width_px;
+  int height_px;
+  std::string name() const { return std::to_string(width_px) + "x" + std::to_string(height_px); }
+};
+
+struct Mode {
+  std::string name;
+  std::vector<Resolution> resolutions;
+  int board_frames_9x6 = 0;       // per resolution
+  int board_frames_10x10 = 0;     // per resolution
+  int rendered_empty_frames = 0;  // per resolution
+  int photos = 0;                 // how many of the natural photos join the frames without a board
+};
+
+// The numbers we quote: ~6 minutes of CPU on the 2-core reference machine, most of it in
+// findChessboardCornersSB (0.4-1.3 s a call) and in findChessboardCorners on frames where it
+// fails (up to several seconds a call).
+Mode full_mode() { return {"full", {{640, 480}, {1280, 720}}, 40, 25, 6, 12}; }
+// 640x480 only: OpenCV's finders alone take ~1 s per 1280x720 frame.
+Mode quick_mode() { return {"quick", {{640, 480}}, 12, 8, 2, 3}; }
+// A tiny set for the ctest smoke test: checks that everything runs, not the numbers.
+Mode smoke_mode() { return {"smoke", {{320, 240}}, 1, 1, 1, 0}; }
+
+// Writes every frame as PNG, named by resolution, grid and index as in the JSON's "frames", so
+// a miss can be looked at.
+void save_frames(const std::filesystem::path& dir, const std::string& prefix,
+                 const std::vector<Frame>& frames) {
+  std::filesystem::create_directories(dir);
+  for (std::size_t i = 0; i < frames.size(); ++i) {
+    const std::filesystem::path path = dir / (prefix + "_" + std::to_string(i) + ".png");
+    if (!cv::imwrite(path.string(), frames[i].gray)) {
+      throw IoError("cannot write the frame " + path.string() + "; check --save-frames");
+    }
+  }
+}
+
+// The 1-minute load average (Linux /proc/loadavg), or -1 where there is none: timings taken
+// while other processes compete for the cores are slower and noisier, so the report says how
+// busy the machine was.
+double load_average() {
+  std::ifstream in("/proc/loadavg");
+  double load = -1;
+  if (!(in >> load)) return -1;
+  return load;
+}
+
+// Atomically, so a failed run never leaves half a report over the last good one.
+void write_json(const std::string& path, const nlohmann::json& json) {
+  write_file_atomically(path, json.dump(1) + "\n");
+}
+
+int run(const Mode& mode, std::uint64_t seed, const RunOptions& run_options,
+        const std::string& json_path, const std::string& frames_dir) {
+  // Single-threaded, so every method is measured as one core runs it (OpenCV and mrgingham
+  // would otherwise spread some calls over a thread pool and the others would not).
+  cv::setNumThreads(0);
+
+  const std::vector<Method> methods = {opencv_classic_method(false), opencv_classic_method(true),
+                                       opencv_sb_method(), mrgingham_method(), waymark_method()};
+  const std::vector<std::filesystem::path> photos = natural_photos();
+  const double square_m = 0.025;
+
+  std::cout << "# waymark checkerboard benchmark\n\nmode " << mode.name << ", seed " << seed << ", "
+            << run_options.repeats << " timed calls per frame (1 when a call takes over "
+            << run_options.single_call_ms << " ms), correct = every corner within "
+            << run_options.tolerance_px
+            << " px, single-threaded (cv::setNumThreads(0): every OpenCV call, also inside "
+               "mrgingham, runs on the calling thread)\n\n";
+  const double load_at_start = load_average();
+  std::cout << "load average at start: " << load_at_start << " ("
+            << std::thread::hardware_concurrency() << " cores)\n\n";
+  for (const Method& m : methods) std::cout << "- " << m.name << ": " << m.settings << "\n";
+  std::cout << "\n";
+
+  nlohmann::json json;
+  json["seed"] = seed;
+  json["mode"] = mode.name;
+  json["repeats"] = run_options.repeats;
+  json["tolerance_px"] = run_options.tolerance_px;
+  json["square_m"] = square_m;
+  for (const Method& m : methods) json["methods"][m.name] = m.settings;
+  json["cells"] = nlohmann::json::array();
+
+  for (std::size_t r = 0; r < mode.resolutions.size(); ++r) {
+    const Resolution& res = mode.resolutions[r];
+    const std::uint64_t res_seed = seed + 1000003ULL * (r + 1);
+    std::cerr << "rendering " << res.name() << "\n";
+    const std::vector<Frame> empty = make_empty_frames(
+        res.width_px, res.height_px, mode.rendered_empty_frames,
+        {photos.begin(), photos.begin() + std::min<std::size_t>(mode.photos, photos.size())},
+        res_seed);
+    if (!frames_dir.empty()) save_frames(frames_dir, res.name() + "_empty", empty);
+    for (const auto& [grid, count] :
+         {std::pair{CheckerboardGrid{9, 6}, mode.board_frames_9x6},
+          std::pair{CheckerboardGrid{10, 10}, mode.board_frames_10x10}}) {
+      const std::uint64_t set_seed = res_seed + 7919ULL * static_cast<std::uint64_t>(grid.cols);
+      const std::vector<Frame> boards = render_board_frames(
+          {grid, square_m, res.width_px, res.height_px, count, set_seed}, photos);
+      if (!frames_dir.empty()) {
+        save_frames(frames_dir,
+                    res.name() + "_" + std::to_string(grid.cols) + "x" + std::to_string(grid.rows),
+                    boards);
+      }
+      std::cerr << "running " << grid.cols << "x" << grid.rows << " at " << res.name() << " ("
+                << boards.size() << " with a board, " << empty.size() << " without)\n";
+      const std::vector<Cell> cells =
+          run_methods(methods, grid, res.name(), boards, empty, run_options);
+      print_markdown(std::cout, cells, "waymark");
+      std::cout << std::flush;
+      for (nlohmann::json& j : cells_to_json(cells, "waymark")) json["cells"].push_back(j);
+    }
+  }
+  const double load_at_end = load_average();
+  json["load_average_start"] = load_at_start;
+  json["load_average_end"] = load_at_end;
+  std::cout << "load average at end: " << load_at_end << "\n";
+  write_json(json_path, json);
+  std::cout << "JSON written to " << json_path << "\n";
+  return 0;
+}
+
+}  // namespace
+}  // namespace waymark::bench
+
+int main(int argc, char** argv) {
+  CLI::App app{"waymark checkerboard benchmark: accuracy and speed against OpenCV and mrgingham"};
+  bool quick = false;
+  bool smoke = false;
+  std::uint64_t seed = 20261214;
+  std::string json_path = "bench_checkerboard.json";
+  std::string frames_dir;
+  waymark::bench::RunOptions run_options;
+  app.add_flag("--quick", quick, "a small set that runs in under a minute");
+  app.add_flag("--smoke", smoke, "a tiny set that only checks the harness runs (for ctest)");
+  app.add_option("--seed", seed, "seed of the frame set")->capture_default_str();
+  app.add_option("--json", json_path, "where to write the JSON report")->capture_default_str();
+  app.add_option("--save-frames", frames_dir, "also write every frame as PNG into this folder");
+  app.add_option("--repeats", run_options.repeats, "timed calls per frame (median kept)")
+      ->capture_default_str()
+      ->check(CLI::Range(1, 100));
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    // --help exits 0; a usage error exits 2, as every waymark tool does.
+    return app.exit(e) == 0 ? 0 : 2;
+  }
+
+  try {
+    const waymark::bench::Mode mode = smoke   ? waymark::bench::smoke_mode()
+                                      : quick ? waymark::bench::quick_mode()
+                                              : waymark::bench::full_mode();
+    return waymark::bench::run(mode, seed, run_options, json_path, frames_dir);
+  } catch (const std::exception& e) {
+    // waymark::Error, and the filesystem or OpenCV errors of --save-frames / --json paths.
+    std::cerr << "error: " << e.what() << "\n";
+    return 1;
+  }
+}
