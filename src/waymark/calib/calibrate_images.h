@@ -1,0 +1,45 @@
+#pragma once
+// The whole calibration from frames: detect the board in each (calib/view_detection.h),
+// calibrate (calib/calibration.h), then measure coverage and derive advice.
+
+#include <string>
+#include <vector>
+
+#include <waymark/boards/checkerboard.h>
+#include <waymark/boards/checkerboard_detector.h>
+#include <waymark/calib/calibration.h>
+#include <waymark/calib/coverage.h>
+#include <waymark/calib/view_detection.h>
+#include <waymark/io/frame_source.h>
+
+namespace waymark {
+
+struct ImageCalibrationOptions {
+  CheckerboardDetectorOptions detector;
+  CalibrationOptions calibration;
+  // Cells across the coverage grid (calib/coverage.h). More cells judge coverage more finely
+  // and need more views to fill. >= 1, default 8.
+  int coverage_cells_across = 8;
+
+  // Throws InvalidArgument naming the bad field.
+  void validate() const;
+};
+
+struct ImageCalibration {
+  DetectedViews detected;
+  CalibrationResult calibration;
+  CoverageMap coverage;  // of the views the calibration kept
+  std::vector<std::string> advice;
+};
+
+// Throws what detect_views() and calibrate() throw; `progress` may be empty.
+ImageCalibration calibrate_images(FrameSource& source, const Checkerboard& board,
+                                  const ImageCalibrationOptions& options,
+                                  const DetectionProgressCallback& progress);
+
+// The calibration, coverage and advice of views already detected (what calibrate_images()
+// does after detection).
+ImageCalibration calibrate_detected_views(DetectedViews detected, const Checkerboard& board,
+                                          const ImageCalibrationOptions& options);
+
+}  // namespace waymark

@@ -1,0 +1,53 @@
+#include <waymark/calib/check_calibration.h>
+
+#include <algorithm>
+#include <cmath>
+
+#include <waymark/calib/calibration_error.h>
+#include <waymark/core/error.h>
+#include <waymark/pose/planar_pose.h>
+
+namespace waymark {
+
+CalibrationCheck check_calibration(const Camera& camera, const Checkerboard& board,
+                                   const std::vector<CalibrationView>& views) {
+  if (views.empty()) throw InvalidArgument("checking a calibration needs at least one view");
+  const std::vector<Eigen::Vector3d> corners_in_board = board.corners_in_board();
+  CalibrationCheck check;
+  double squared_sum = 0;
+  std::size_t corner_total = 0;
+  for (const CalibrationView& view : views) {
+    if (view.corners_px.size() != corners_in_board.size()) {
+      throw InvalidArgument("view '" + view.source + "' has " +
+                            std::to_string(view.corners_px.size()) + " corners, the board " +
+                            board.grid().describe() + " has " +
+                            std::to_string(corners_in_board.size()));
+    }
+    const PlanarPose pose = solve_planar_pose(camera, corners_in_board, view.corners_px);
+    check.views.push_back({view.source, pose.reprojection_rms_px, pose.camera_from_target});
+    squared_sum += pose.reprojection_rms_px * pose.reprojection_rms_px * view.corners_px.size();
+    corner_total += view.corners_px.size();
+    check.max_view_rms_px = std::max(check.max_view_rms_px, pose.reprojection_rms_px);
+  }
+  check.rms_px = std::sqrt(squared_sum / corner_total);
+  return check;
+}
+
+CalibrationCheck check_calibration_images(FrameSource& source, const Camera& camera,
+                                          const Checkerboard& board,
+                                          const CheckerboardDetectorOptions& detector_options,
+                                          const DetectionProgressCallback& progress) {
+  DetectedViews detected = detect_views(source, board, detector_options, progress);
+  if (detected.width_px != camera.width_px() || detected.height_px != camera.height_px()) {
+    throw CalibrationError("the images are " + std::to_string(detected.width_px) + "x" +
+                           std::to_string(detected.height_px) + " but the calibration is for " +
+                           std::to_string(camera.width_px()) + "x" +
+                           std::to_string(camera.height_px()) +
+                           ": check them with images from the camera mode it was made for");
+  }
+  CalibrationCheck check = check_calibration(camera, board, detected.views);
+  check.frames_without_board = std::move(detected.frames_without_board);
+  return check;
+}
+
+}  // namespace waymark

@@ -1,0 +1,46 @@
+#pragma once
+// Tests a calibration on views it was not fitted to: with the intrinsics held fixed, each view's
+// board pose is solved (pose/planar_pose.h) and the corners' reprojection error measured. A
+// good calibration gives errors on new views close to its own fit's; much larger errors mean
+// it overfitted its views or the camera changed (zoom, focus, a knock).
+
+#include <string>
+#include <vector>
+
+#include <waymark/boards/checkerboard.h>
+#include <waymark/boards/checkerboard_detector.h>
+#include <waymark/calib/camera_fit.h>
+#include <waymark/calib/view_detection.h>
+#include <waymark/core/camera.h>
+#include <waymark/core/rigid3.h>
+#include <waymark/io/frame_source.h>
+
+namespace waymark {
+
+struct ViewCheck {
+  std::string source;
+  double rms_px = 0;  // RMS distance between detected and reprojected corners
+  Rigid3 camera_from_board;
+};
+
+struct CalibrationCheck {
+  std::vector<ViewCheck> views;                   // one per view with a board
+  std::vector<std::string> frames_without_board;  // when checked from frames
+  double rms_px = 0;                              // RMS over every corner of every view
+  double max_view_rms_px = 0;
+};
+
+// Checks `camera` on views of `board` (every corner of each). Throws InvalidArgument for an
+// empty list or a wrong corner count.
+CalibrationCheck check_calibration(const Camera& camera, const Checkerboard& board,
+                                   const std::vector<CalibrationView>& views);
+
+// Detects the board in every frame and checks `camera` on the views found. Throws
+// CalibrationError when the frames' size is not the camera's (a calibration holds for one
+// size) and what detect_views() throws.
+CalibrationCheck check_calibration_images(FrameSource& source, const Camera& camera,
+                                          const Checkerboard& board,
+                                          const CheckerboardDetectorOptions& detector_options,
+                                          const DetectionProgressCallback& progress);
+
+}  // namespace waymark

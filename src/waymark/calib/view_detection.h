@@ -1,0 +1,40 @@
+#pragma once
+// Reads frames and detects the checkerboard in each, keeping the views with a complete board:
+// the first stage of both calibrating and checking a calibration.
+
+#include <functional>
+#include <string>
+#include <vector>
+
+#include <waymark/boards/checkerboard.h>
+#include <waymark/boards/checkerboard_detector.h>
+#include <waymark/calib/camera_fit.h>
+#include <waymark/io/frame_source.h>
+
+namespace waymark {
+
+// Reported after each frame, so a caller can show progress on long inputs.
+struct DetectionProgress {
+  int frames_read = 0;  // frames looked at so far, this one included
+  int views_found = 0;  // of which with a complete board
+  std::string source;   // this frame's source
+  bool board_found = false;
+};
+using DetectionProgressCallback = std::function<void(const DetectionProgress&)>;
+
+struct DetectedViews {
+  std::vector<CalibrationView> views;             // with blur_px measured
+  std::vector<std::string> frames_without_board;  // sources of the frames with no board
+  int width_px = 0;                               // the frames' common size
+  int height_px = 0;
+};
+
+// Detects `board` in every frame of `source`. Throws CalibrationError when the source has no
+// frames, when a frame's size differs from the first frame's (naming both) and when no frame
+// shows the board (with what to check). Read errors of the source propagate (IoError).
+// `progress` may be empty.
+DetectedViews detect_views(FrameSource& source, const Checkerboard& board,
+                           const CheckerboardDetectorOptions& detector_options,
+                           const DetectionProgressCallback& progress);
+
+}  // namespace waymark
