@@ -1,5 +1,7 @@
 add_executable(waymark_cli
   main.cc
+  calibrate_command.cc
+  check_calibration_command.cc
   checkerboard_record.cc
   checkerboard_run.cc
   demo_command.cc

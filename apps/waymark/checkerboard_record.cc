@@ -9,21 +9,32 @@ nlohmann::json to_array(const Eigen::Vector2d& v) { return {v.x(), v.y()}; }
 nlohmann::json to_array(const Eigen::Vector3d& v) { return {v.x(), v.y(), v.z()}; }
 nlohmann::json to_array(const Eigen::Vector4d& v) { return {v[0], v[1], v[2], v[3]}; }
 
-constexpr const char* kPoseColumns[] = {
-    "rvec_x",      "rvec_y",      "rvec_z",       "tvec_x_m",   "tvec_y_m",
-    "tvec_z_m",    "quaternion_w", "quaternion_x", "quaternion_y", "quaternion_z",
-    "roll_deg",    "pitch_deg",   "yaw_deg",      "distance_m", "centre_projected_x_px",
-    "centre_projected_y_px", "reprojection_rms_px", "smoothed"};
+constexpr const char* kPoseColumns[] = {"rvec_x",
+                                        "rvec_y",
+                                        "rvec_z",
+                                        "tvec_x_m",
+                                        "tvec_y_m",
+                                        "tvec_z_m",
+                                        "quaternion_w",
+                                        "quaternion_x",
+                                        "quaternion_y",
+                                        "quaternion_z",
+                                        "roll_deg",
+                                        "pitch_deg",
+                                        "yaw_deg",
+                                        "distance_m",
+                                        "centre_projected_x_px",
+                                        "centre_projected_y_px",
+                                        "reprojection_rms_px",
+                                        "smoothed"};
 
 }  // namespace
 
 nlohmann::json to_json(const CheckerboardFrameReport& report) {
-  nlohmann::json record = {{"frame", report.frame},
-                           {"source", report.source},
-                           {"time_s", report.time_s},
-                           {"detected", report.detection.has_value()},
-                           {"detect_ms", report.detect_ms},
-                           {"boards", nlohmann::json::array()}};
+  nlohmann::json record = {
+      {"frame", report.frame},         {"source", report.source},
+      {"time_s", report.time_s},       {"detected", report.detection.has_value()},
+      {"detect_ms", report.detect_ms}, {"boards", nlohmann::json::array()}};
   if (!report.detection) return record;
   const CheckerboardDetection& d = *report.detection;
   nlohmann::json board = {{"target", report.target},
@@ -50,9 +61,9 @@ nlohmann::json to_json(const CheckerboardFrameReport& report) {
 }
 
 std::vector<std::string> csv_header(int corner_count, bool with_pose) {
-  std::vector<std::string> header = {"frame",     "source",       "time_s",       "detected",
-                                     "detect_ms", "orientation_ambiguous", "centre_x_px",
-                                     "centre_y_px"};
+  std::vector<std::string> header = {"frame",       "source",     "time_s",
+                                     "detected",    "detect_ms",  "orientation_ambiguous",
+                                     "centre_x_px", "centre_y_px"};
   if (with_pose) header.insert(header.end(), std::begin(kPoseColumns), std::end(kPoseColumns));
   for (int i = 0; i < corner_count; ++i) {
     header.push_back("corner_" + std::to_string(i) + "_x_px");

@@ -1,8 +1,8 @@
 #include "checkerboard_run.h"
 
 #include <chrono>
-#include <limits>
 #include <cstdio>
+#include <limits>
 #include <ostream>
 
 #include <opencv2/imgcodecs.hpp>
@@ -56,7 +56,8 @@ void write_annotation(const std::filesystem::path& dir, const Frame& frame,
     if (report.pose && camera) {
       draw_axes(canvas, *camera, report.pose->camera_from_board, axis_length_m);
     }
-    if (report.centre_px) draw_cross(canvas, *report.centre_px, cv::Scalar(0, 255, 255), 12, "centre");
+    if (report.centre_px)
+      draw_cross(canvas, *report.centre_px, cv::Scalar(0, 255, 255), 12, "centre");
   }
   char name[32];
   std::snprintf(name, sizeof name, "frame_%06d.png", frame.index);
@@ -134,8 +135,7 @@ void run_checkerboard(FrameSource& source, const Checkerboard& board,
       json.write(to_json(report));
     }
     if (options.annotate_dir) {
-      write_annotation(*options.annotate_dir, *frame, report, options.camera,
-                       2 * board.square_m());
+      write_annotation(*options.annotate_dir, *frame, report, options.camera, 2 * board.square_m());
     }
     if (on_frame) on_frame(outcome);
   }

@@ -17,10 +17,10 @@
 namespace waymark::cli {
 
 struct CheckerboardRunOptions {
-  std::string target_spec;          // as the user wrote it, echoed in every record
-  std::optional<Camera> camera;     // set: solve the pose (waymark pose)
-  bool smooth = false;              // temporal filter on the pose (needs camera)
-  bool csv = false;                 // CSV instead of JSON lines
+  std::string target_spec;       // as the user wrote it, echoed in every record
+  std::optional<Camera> camera;  // set: solve the pose (waymark pose)
+  bool smooth = false;           // temporal filter on the pose (needs camera)
+  bool csv = false;              // CSV instead of JSON lines
   std::optional<std::filesystem::path> annotate_dir;  // annotated frames go here
 };
 

@@ -11,6 +11,8 @@ void add_detect_command(CLI::App& app);
 void add_pose_command(CLI::App& app);
 void add_render_command(CLI::App& app);
 void add_print_command(CLI::App& app);
+void add_calibrate_command(CLI::App& app);
+void add_check_calibration_command(CLI::App& app);
 void add_demo_command(CLI::App& app);
 
 }  // namespace waymark::cli

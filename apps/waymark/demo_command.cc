@@ -86,9 +86,8 @@ class DemoSource : public FrameSource {
 class PoseErrors {
  public:
   void add(const Rigid3& estimate, const Rigid3& truth) {
-    translation_percent_.push_back(
-        100 * (estimate.translation_m() - truth.translation_m()).norm() /
-        truth.translation_m().norm());
+    translation_percent_.push_back(100 * (estimate.translation_m() - truth.translation_m()).norm() /
+                                   truth.translation_m().norm());
     rotation_deg_.push_back(rotation_angle_between_rad(estimate, truth) * 180 / std::numbers::pi);
   }
   void print(const char* what) const {
@@ -117,8 +116,9 @@ class PoseErrors {
 void add_demo_command(CLI::App& app) {
   auto out_dir = std::make_shared<std::string>("waymark_demo");
   CLI::App* cmd = app.add_subcommand(
-      "demo", "Built-in example: a go-kart closing in on a checkerboard, tracked and checked "
-              "against the ground truth");
+      "demo",
+      "Built-in example: a go-kart closing in on a checkerboard, tracked and checked "
+      "against the ground truth");
   cmd->add_option("--out", *out_dir, "folder for the annotated frames")->capture_default_str();
   cmd->callback([out_dir] {
     const Camera camera = Camera::from_horizontal_fov_deg(70, 640, 480);

@@ -20,7 +20,7 @@ namespace fs = std::filesystem;
 
 const fs::path kOpenCvData = "/usr/share/doc/opencv-doc/examples/data";
 
-struct Run {
+struct CliRun {
   int exit_code = -1;
   std::string out;
   std::string err;
@@ -39,11 +39,11 @@ class CliTest : public ::testing::Test {
   }
   void TearDown() override { fs::remove_all(dir_); }
 
-  Run run(const std::string& args) const {
+  CliRun run(const std::string& args) const {
     const fs::path err_file = dir_ / "stderr.txt";
     const std::string command =
         std::string(WAYMARK_CLI_PATH) + " " + args + " 2>" + err_file.string();
-    Run r;
+    CliRun r;
     FILE* pipe = ::popen(command.c_str(), "r");
     char buffer[4096];
     std::size_t n;
@@ -69,7 +69,8 @@ class CliTest : public ::testing::Test {
 };
 
 TEST_F(CliTest, DetectOnRealPhotoPrintsOrderedCorners) {
-  const Run r = run("detect --target checkerboard:9x6:25mm " + (kOpenCvData / "left01.jpg").string());
+  const CliRun r =
+      run("detect --target checkerboard:9x6:25mm " + (kOpenCvData / "left01.jpg").string());
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const auto lines = json_lines(r.out);
   ASSERT_EQ(lines.size(), 1u);
@@ -85,9 +86,9 @@ TEST_F(CliTest, DetectOnRealPhotoPrintsOrderedCorners) {
 }
 
 TEST_F(CliTest, PoseWithOpenCvCalibrationFileGivesPlausibleDistance) {
-  const Run r = run("pose --camera " + (kOpenCvData / "left_intrinsics.yml").string() +
-                    " --target checkerboard:9x6:25mm " + (kOpenCvData / "left01.jpg").string() +
-                    " " + (kOpenCvData / "left02.jpg").string());
+  const CliRun r = run("pose --camera " + (kOpenCvData / "left_intrinsics.yml").string() +
+                       " --target checkerboard:9x6:25mm " + (kOpenCvData / "left01.jpg").string() +
+                       " " + (kOpenCvData / "left02.jpg").string());
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const auto lines = json_lines(r.out);
   ASSERT_EQ(lines.size(), 2u);
@@ -106,7 +107,8 @@ TEST_F(CliTest, PoseWithOpenCvCalibrationFileGivesPlausibleDistance) {
 }
 
 TEST_F(CliTest, NoBoardFrameSaysNotDetected) {
-  const Run r = run("detect --target checkerboard:9x6:25mm " + (kOpenCvData / "baboon.jpg").string());
+  const CliRun r =
+      run("detect --target checkerboard:9x6:25mm " + (kOpenCvData / "baboon.jpg").string());
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const auto lines = json_lines(r.out);
   ASSERT_EQ(lines.size(), 1u);
@@ -115,9 +117,9 @@ TEST_F(CliTest, NoBoardFrameSaysNotDetected) {
 }
 
 TEST_F(CliTest, CsvHasHeaderAndOneRowPerFrame) {
-  const Run r = run("detect --csv --target checkerboard:9x6:25mm " +
-                    (kOpenCvData / "left01.jpg").string() + " " +
-                    (kOpenCvData / "baboon.jpg").string());
+  const CliRun r =
+      run("detect --csv --target checkerboard:9x6:25mm " + (kOpenCvData / "left01.jpg").string() +
+          " " + (kOpenCvData / "baboon.jpg").string());
   ASSERT_EQ(r.exit_code, 0) << r.err;
   std::istringstream in(r.out);
   std::string header, row0, row1;
@@ -131,8 +133,8 @@ TEST_F(CliTest, CsvHasHeaderAndOneRowPerFrame) {
 }
 
 TEST_F(CliTest, AnnotateWritesOneImagePerFrame) {
-  const Run r = run("detect --target checkerboard:9x6:25mm --annotate " + (dir_ / "ann").string() +
-                    " " + (kOpenCvData / "left01.jpg").string());
+  const CliRun r = run("detect --target checkerboard:9x6:25mm --annotate " +
+                       (dir_ / "ann").string() + " " + (kOpenCvData / "left01.jpg").string());
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const cv::Mat image = cv::imread((dir_ / "ann" / "frame_000000.png").string());
   ASSERT_FALSE(image.empty());
@@ -149,11 +151,12 @@ TEST_F(CliTest, BadInputFailsWithAMessage) {
       {"detect --target checkerboard:9x6:25mm /nonexistent/image.png", "/nonexistent/image.png"},
       {"detect --target checkerboard:1x6:25mm " + photo, "2x2"},
       {"detect --target checkerboard:9x6:25 " + photo, "unit"},
-      {"pose --camera /nonexistent.yml --target checkerboard:9x6:25mm " + photo, "/nonexistent.yml"},
+      {"pose --camera /nonexistent.yml --target checkerboard:9x6:25mm " + photo,
+       "/nonexistent.yml"},
       {"nosuchcommand", ""},
   };
   for (const Case& c : cases) {
-    const Run r = run(c.args);
+    const CliRun r = run(c.args);
     EXPECT_NE(r.exit_code, 0) << c.args;
     EXPECT_NE(r.err.find(c.message_part), std::string::npos) << c.args << "\n" << r.err;
     EXPECT_EQ(r.err.find("terminate"), std::string::npos) << r.err;
@@ -163,7 +166,7 @@ TEST_F(CliTest, BadInputFailsWithAMessage) {
 TEST_F(CliTest, CorruptImageFailsNamingTheFile) {
   const fs::path corrupt = dir_ / "broken.jpg";
   std::ofstream(corrupt) << "this is not a jpeg";
-  const Run r = run("detect --target checkerboard:9x6:25mm " + corrupt.string());
+  const CliRun r = run("detect --target checkerboard:9x6:25mm " + corrupt.string());
   EXPECT_NE(r.exit_code, 0);
   EXPECT_NE(r.err.find("broken.jpg"), std::string::npos) << r.err;
 }
@@ -173,14 +176,14 @@ TEST_F(CliTest, CameraOfAnotherImageSizeIsRefused) {
   cv::resize(cv::imread((kOpenCvData / "left01.jpg").string()), big, cv::Size(1280, 960));
   const fs::path image = dir_ / "big.png";
   cv::imwrite(image.string(), big);
-  const Run r = run("pose --camera " + (kOpenCvData / "left_intrinsics.yml").string() +
-                    " --target checkerboard:9x6:25mm " + image.string());
+  const CliRun r = run("pose --camera " + (kOpenCvData / "left_intrinsics.yml").string() +
+                       " --target checkerboard:9x6:25mm " + image.string());
   EXPECT_NE(r.exit_code, 0);
   EXPECT_NE(r.err.find("640x480"), std::string::npos) << r.err;
 }
 
 TEST_F(CliTest, DemoTracksTheWholeSequenceWithinTheAccuracyPromise) {
-  const Run r = run("demo --out " + (dir_ / "demo").string());
+  const CliRun r = run("demo --out " + (dir_ / "demo").string());
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const auto lines = json_lines(r.out);
   ASSERT_EQ(lines.size(), 90u);

@@ -21,7 +21,7 @@ struct Frame {
   // The inner corners in the board's printed order (index = row * cols + col); empty for a
   // frame without a board.
   std::vector<Eigen::Vector2d> truth_px;
-  double min_square_px = 0;  // min_square_side_px of the truth; 0 without a board
+  double min_square_px = 0;  // CheckerboardView::min_square_px; 0 without a board
 
   bool has_board() const { return !truth_px.empty(); }
 };
@@ -35,15 +35,10 @@ struct BoardSetSpec {
   std::uint64_t seed = 0;
 };
 
-// `count` frames, each one board of `grid` with all inner corners inside the image, at 0.3-3 m
-// (log-uniform, so near and far are equally represented), 0-60 degrees tilt about a random axis
-// in the board plane, any in-plane rotation, anywhere in the image; with random lighting
-// (gain, offset, gradient, contrast, sometimes a specular hot spot), Gaussian or motion blur,
-// sensor noise, JPEG compression, and a background that is procedural clutter (50%), one of
-// `photos` (30%) or uniform grey (20%). Camera: 70 degrees horizontal field of view, no
-// distortion. Placements whose checkered area leaves the image are redrawn (50 tries per
-// distance and tilt, then a new distance), which thins out the nearest distances for boards that
-// cannot fit there.
+// `count` frames from sim's shared generator (sim/checkerboard_views.h), varied conditions:
+// one board of `grid` with its checkered area in view at 0.3-3 m, 0-60 degrees tilt, any
+// in-plane rotation, random lighting, blur, noise, JPEG, and backgrounds of clutter, `photos` or
+// grey. Camera: 70 degrees horizontal field of view, no distortion.
 std::vector<Frame> render_board_frames(const BoardSetSpec& spec,
                                        const std::vector<std::filesystem::path>& photos);
 

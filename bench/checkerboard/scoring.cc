@@ -62,19 +62,4 @@ Score score_detection(const CheckerboardGrid& grid, const std::vector<Eigen::Vec
   return best;
 }
 
-double min_square_side_px(const CheckerboardGrid& grid,
-                          const std::vector<Eigen::Vector2d>& corners) {
-  double best = std::numeric_limits<double>::infinity();
-  for (int row = 0; row < grid.rows; ++row) {
-    for (int col = 0; col < grid.cols; ++col) {
-      const Eigen::Vector2d& p = corners[row * grid.cols + col];
-      if (col + 1 < grid.cols)
-        best = std::min(best, (corners[row * grid.cols + col + 1] - p).norm());
-      if (row + 1 < grid.rows)
-        best = std::min(best, (corners[(row + 1) * grid.cols + col] - p).norm());
-    }
-  }
-  return best;
-}
-
 }  // namespace waymark::bench

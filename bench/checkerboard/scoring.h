@@ -31,9 +31,4 @@ struct Score {
 Score score_detection(const CheckerboardGrid& grid, const std::vector<Eigen::Vector2d>& detected,
                       const std::vector<Eigen::Vector2d>& truth_px, double tolerance_px);
 
-// The smallest distance between neighbouring inner corners (along rows and columns) of a board
-// in the image: the side of its most foreshortened square, in px.
-double min_square_side_px(const CheckerboardGrid& grid,
-                          const std::vector<Eigen::Vector2d>& corners);
-
 }  // namespace waymark::bench

@@ -10,6 +10,7 @@ waymark_add_module(sim
     renderer.cc
     scene.cc
     scene_file.cc
+    checkerboard_views.cc
     target_print_from_spec.cc
   DEPENDS waymark_boards waymark_io waymark_core opencv_imgproc opencv_imgcodecs yaml-cpp
           nlohmann_json::nlohmann_json)
