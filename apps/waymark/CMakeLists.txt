@@ -4,6 +4,7 @@ add_executable(waymark_cli
   check_calibration_command.cc
   checkerboard_record.cc
   checkerboard_run.cc
+  common_options.cc
   demo_command.cc
   detect_command.cc
   pose_command.cc

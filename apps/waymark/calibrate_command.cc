@@ -13,6 +13,7 @@
 #include <waymark/io/frame_source.h>
 
 #include "commands.h"
+#include "common_options.h"
 
 namespace waymark::cli {
 
@@ -30,12 +31,8 @@ void add_calibrate_command(CLI::App& app) {
   auto args = std::make_shared<Args>();
   CLI::App* cmd = app.add_subcommand(
       "calibrate", "Calibrate the camera's intrinsics from images or a video of a checkerboard");
-  cmd->add_option("--target", args->target,
-                  "checkerboard:COLSxROWS:SQUARE, COLSxROWS inner corners, e.g. "
-                  "checkerboard:9x6:25mm")
-      ->required();
-  cmd->add_option("inputs", args->inputs, "image files, folders of images or video files")
-      ->required();
+  add_checkerboard_target_option(*cmd, args->target);
+  add_inputs_option(*cmd, args->inputs, /*live=*/false);
   cmd->add_option("-o,--output", args->output,
                   "camera file to write (OpenCV FileStorage: .yml, .xml or .json); the coverage "
                   "picture is written beside it as <name>_coverage.png")
@@ -59,22 +56,10 @@ void add_calibrate_command(CLI::App& app) {
     FrameSourceOptions source_options;
     source_options.every = args->every;
     const std::unique_ptr<FrameSource> source = open_frame_source(args->inputs, source_options);
-    // One status line on stderr, rewritten in place; ended before anything else is printed.
-    bool progress_shown = false;
-    const auto show_progress = [&](const DetectionProgress& progress) {
-      std::cerr << "\rdetecting: " << progress.frames_read << " frames, " << progress.views_found
-                << " with the board" << std::flush;
-      progress_shown = true;
-    };
-    const ImageCalibration calibration = [&] {
-      try {
-        return calibrate_and_save(*source, board, options, outputs, show_progress);
-      } catch (...) {
-        if (progress_shown) std::cerr << "\n";  // the error message gets a line of its own
-        throw;
-      }
-    }();
-    if (progress_shown) std::cerr << "\n";
+    ProgressLine progress;
+    const ImageCalibration calibration = calibrate_and_save(
+        *source, board, options, outputs, [&](const DetectionProgress& p) { progress.show(p); });
+    progress.end();
     write_calibration_report(std::cerr, calibration);
     std::cerr << "wrote " << outputs.camera_file.string() << ", "
               << coverage_image_path(outputs.camera_file).string();

@@ -11,6 +11,7 @@
 
 #include "checkerboard_run.h"
 #include "commands.h"
+#include "common_options.h"
 
 namespace waymark::cli {
 
@@ -24,12 +25,8 @@ void add_detect_command(CLI::App& app) {
   auto args = std::make_shared<Args>();
   CLI::App* cmd = app.add_subcommand(
       "detect", "Detect a target in images, a folder, a video or a camera; one record per frame");
-  cmd->add_option("--target", args->target,
-                  "checkerboard:COLSxROWS:SQUARE, COLSxROWS inner corners, e.g. "
-                  "checkerboard:9x6:25mm")
-      ->required();
-  cmd->add_option("inputs", args->inputs, "image files, folders, video files or camera:N")
-      ->required();
+  add_checkerboard_target_option(*cmd, args->target);
+  add_inputs_option(*cmd, args->inputs, /*live=*/true);
   cmd->add_flag("--csv", args->csv, "write CSV instead of JSON lines");
   cmd->add_option("--annotate", args->annotate_dir,
                   "write each frame with numbered corners and the centre drawn into this folder");

@@ -12,6 +12,7 @@
 
 #include "checkerboard_run.h"
 #include "commands.h"
+#include "common_options.h"
 
 namespace waymark::cli {
 
@@ -27,15 +28,9 @@ void add_pose_command(CLI::App& app) {
   auto args = std::make_shared<Args>();
   CLI::App* cmd = app.add_subcommand(
       "pose", "Detect a target and give its 6-DOF pose in the camera frame, per frame");
-  cmd->add_option("--camera", args->camera_file,
-                  "camera intrinsics: OpenCV calibration YAML or ROS camera_info YAML")
-      ->required();
-  cmd->add_option("--target", args->target,
-                  "checkerboard:COLSxROWS:SQUARE, COLSxROWS inner corners, e.g. "
-                  "checkerboard:9x6:25mm")
-      ->required();
-  cmd->add_option("inputs", args->inputs, "image files, folders, video files or camera:N")
-      ->required();
+  add_camera_option(*cmd, args->camera_file);
+  add_checkerboard_target_option(*cmd, args->target);
+  add_inputs_option(*cmd, args->inputs, /*live=*/true);
   cmd->add_flag("--csv", args->csv, "write CSV instead of JSON lines");
   cmd->add_flag("--smooth", args->smooth,
                 "filter the pose over time (removes jitter, follows motion; resets when lost)");

@@ -182,6 +182,49 @@ TEST_F(CliTest, CameraOfAnotherImageSizeIsRefused) {
   EXPECT_NE(r.err.find("640x480"), std::string::npos) << r.err;
 }
 
+TEST_F(CliTest, PrintWritesAMarkerAtExactSize) {
+  const fs::path svg = dir_ / "marker.svg";
+  const CliRun r = run("print --target marker:aruco_4x4_50:0:50mm -o " + svg.string());
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  std::ifstream in(svg);
+  std::stringstream text;
+  text << in.rdbuf();
+  // 50 mm of marker (6 cells of 8.33 mm) plus a one-cell quiet zone on each side.
+  EXPECT_NE(text.str().find("width=\"66.6667mm\""), std::string::npos) << text.str().substr(0, 300);
+}
+
+TEST_F(CliTest, CalibrateWritesAFileAndAFailedRunKeepsIt) {
+  const fs::path camera = dir_ / "camera.yml";
+  std::string photos;
+  for (const char* n :
+       {"01", "02", "03", "04", "05", "06", "07", "08", "09", "11", "12", "13", "14"}) {
+    // Appended piecewise: g++ 12 warns falsely (-Wrestrict) on " " + std::string.
+    std::string name = "left";
+    name += n;
+    name += ".jpg";
+    photos += ' ';
+    photos += (kOpenCvData / name).string();
+  }
+  const CliRun r = run("calibrate --target checkerboard:9x6:25mm -o " + camera.string() + photos);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto summary = nlohmann::json::parse(r.out);
+  // OpenCV's sample calibration of the same camera has fx = 535.9 px.
+  EXPECT_NEAR(summary["camera"]["fx_px"].get<double>(), 535.9, 0.01 * 535.9);
+  ASSERT_TRUE(fs::exists(camera));
+  std::ifstream before_in(camera);
+  std::stringstream before;
+  before << before_in.rdbuf();
+
+  const CliRun failed = run("calibrate --target checkerboard:9x6:25mm -o " + camera.string() + " " +
+                            (kOpenCvData / "baboon.jpg").string());
+  EXPECT_NE(failed.exit_code, 0);
+  EXPECT_NE(failed.err.find("no complete checkerboard"), std::string::npos) << failed.err;
+  std::ifstream after_in(camera);
+  std::stringstream after;
+  after << after_in.rdbuf();
+  EXPECT_EQ(after.str(), before.str());
+}
+
 TEST_F(CliTest, DemoTracksTheWholeSequenceWithinTheAccuracyPromise) {
   const CliRun r = run("demo --out " + (dir_ / "demo").string());
   ASSERT_EQ(r.exit_code, 0) << r.err;

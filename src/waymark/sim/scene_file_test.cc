@@ -1,7 +1,5 @@
 #include <waymark/sim/scene_file.h>
 
-#include <unistd.h>
-
 #include <fstream>
 #include <string>
 
@@ -11,32 +9,11 @@
 #include <opencv2/imgcodecs.hpp>
 
 #include <waymark/core/error.h>
+#include <waymark/io/temp_folder_test.h>
 #include <waymark/sim/renderer.h>
 
 namespace waymark {
 namespace {
-
-// A fresh folder per test, removed afterwards; the name carries the test and the process id.
-class TempFolder {
- public:
-  TempFolder() {
-    const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-    path_ = std::filesystem::temp_directory_path() /
-            ("waymark-sim-" + std::string(info->name()) + "-" + std::to_string(::getpid()));
-    std::filesystem::remove_all(path_);
-    std::filesystem::create_directories(path_);
-  }
-  ~TempFolder() {
-    std::error_code ignored;
-    std::filesystem::remove_all(path_, ignored);
-  }
-  TempFolder(const TempFolder&) = delete;
-  TempFolder& operator=(const TempFolder&) = delete;
-  const std::filesystem::path& path() const { return path_; }
-
- private:
-  std::filesystem::path path_;
-};
 
 void write_text(const std::filesystem::path& path, const std::string& text) {
   std::ofstream(path) << text;
