@@ -6,8 +6,11 @@ function(waymark_set_compile_options target)
     target_compile_options(${target} PRIVATE -Werror)
   endif()
   if(WAYMARK_SANITIZE)
+    # GCC 12 reports false -Wmaybe-uninitialized inside the standard library (std::regex,
+    # std::function) when optimising instrumented code, so that one warning is off here only.
     target_compile_options(${target} PRIVATE -fsanitize=address,undefined -fno-omit-frame-pointer
-                                             -fno-sanitize-recover=undefined)
+                                             -fno-sanitize-recover=undefined
+                                             -Wno-maybe-uninitialized)
     target_link_options(${target} PRIVATE -fsanitize=address,undefined)
   endif()
 endfunction()
