@@ -2,6 +2,7 @@ waymark_add_module(boards
   SOURCES checkerboard.cc checkerboard_centre.cc target_spec.cc
           checkerboard_sheet.cc
           checkerboard_detector.cc
+          internal/binomial_blur.cc
           internal/board_orientation.cc
           internal/corner_grid.cc
           internal/corner_refinement.cc
@@ -15,6 +16,7 @@ if(WAYMARK_BUILD_TESTS)
   waymark_add_test(boards checkerboard_test.cc)
   waymark_add_test(boards checkerboard_centre_test.cc)
   waymark_add_test(boards checkerboard_sheet_test.cc)
-  waymark_add_test(boards checkerboard_detector_test.cc)
+  waymark_add_test(boards checkerboard_detector_test.cc DEPENDS waymark_sim)
+  waymark_add_test(boards internal/binomial_blur_test.cc DEPENDS opencv_imgproc)
   waymark_add_test(boards checkerboard_detector_photos_test.cc DEPENDS opencv_calib3d opencv_imgcodecs)
 endif()

@@ -7,6 +7,7 @@
 
 #include <opencv2/imgproc.hpp>
 
+#include <waymark/boards/internal/binomial_blur.h>
 #include <waymark/boards/internal/board_orientation.h>
 #include <waymark/boards/internal/corner_grid.h>
 #include <waymark/boards/internal/corner_refinement.h>
@@ -20,7 +21,6 @@ namespace {
 // Ring test radius on every level: small enough for 3-px squares on the level (6 px at full
 // size via level 1), large enough to see past a blurred junction's centre.
 constexpr double kLevelRingRadiusPx = 2.5;
-constexpr double kSmoothingSigmaPx = 1.0;
 constexpr int kMinLevelSidePx = 32;
 
 void require(bool ok, const std::string& what) {
@@ -154,7 +154,7 @@ std::optional<CheckerboardDetection> CheckerboardDetector::detect(
                  0, 0, cv::INTER_AREA);
       pyramid.push_back(next);
     }
-    cv::GaussianBlur(pyramid[level], smoothed, cv::Size(5, 5), kSmoothingSigmaPx);
+    internal::binomial_blur5(view_of(pyramid[level]), smoothed);
     const auto candidates = internal::find_saddle_candidates(
         view_of(smoothed), options_.min_corner_contrast, kLevelRingRadiusPx, max_candidates);
     const auto lattice =

@@ -6,7 +6,7 @@
 #include <opencv2/core.hpp>
 #include <opencv2/imgproc.hpp>
 
-#include <waymark/boards/synthetic_checkerboard_test.h>
+#include <waymark/boards/rendered_board_test.h>
 #include <waymark/core/error.h>
 
 namespace waymark {
@@ -96,7 +96,6 @@ TEST(CheckerboardDetector, FindsSmallAndLargeSquares) {
     view.grid = square_px > 100 ? CheckerboardGrid{4, 3} : CheckerboardGrid{9, 6};
     view.distance_m = view.focal_px * view.square_m / square_px;
     view.roll_deg = 7;
-    view.supersampling = square_px > 100 ? 2 : 4;
     const RenderedBoard board = render_board(view);
     const auto found = detect(board.gray, view.grid);
     ASSERT_TRUE(found) << square_px << " px squares";

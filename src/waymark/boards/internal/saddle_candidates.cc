@@ -5,6 +5,8 @@
 #include <cstdint>
 #include <cstring>
 
+#include <waymark/core/simd_clones.h>
+
 namespace waymark::internal {
 namespace {
 
@@ -13,7 +15,7 @@ constexpr int kTestedPerCandidate = 2;  // response maxima ring-tested per candi
 
 // 4 * R for row y (x in [kStep, width - kStep)). Float arithmetic: the loop vectorises with
 // the baseline x86-64 instruction set, which has no packed 32-bit integer multiply.
-void saddle_response_row(const GrayImageView& image, int y, float* out) {
+WAYMARK_SIMD_CLONES void saddle_response_row(const GrayImageView& image, int y, float* out) {
   const std::uint8_t* up = image.row(y - kStep);
   const std::uint8_t* mid = image.row(y);
   const std::uint8_t* down = image.row(y + kStep);
@@ -26,6 +28,22 @@ void saddle_response_row(const GrayImageView& image, int y, float* out) {
     // fxy2 is twice the diagonal difference, which balances the axis-aligned and the 45-degree
     // X-junction: both give 4*contrast^2.
     out[x] = fxy2 * fxy2 - 4.0f * fxx * fyy;
+  }
+}
+
+// m[x] = max(r[x-1], r[x], r[x+1]) for x in [first, last].
+WAYMARK_SIMD_CLONES void row_maxima_of(const float* r, int first, int last, float* m) {
+  for (int x = first; x <= last; ++x) m[x] = std::max(r[x - 1], std::max(r[x], r[x + 1]));
+}
+
+// flags[x] = here[x] is at least `threshold` and the largest of its 3x3 neighbourhood, for x in
+// [first, end); above/middle/below are the 3-maxima rows around `here`.
+WAYMARK_SIMD_CLONES void flag_maxima(const float* here, const float* above, const float* middle,
+                                     const float* below, float threshold, int first, int end,
+                                     std::uint8_t* flags) {
+  for (int x = first; x < end; ++x) {
+    const float neighbourhood = std::max(above[x], std::max(middle[x], below[x]));
+    flags[x] = static_cast<std::uint8_t>((here[x] >= threshold) & (here[x] >= neighbourhood));
   }
 }
 
@@ -60,23 +78,15 @@ std::vector<SaddleCandidate> find_saddle_candidates(const GrayImageView& smoothe
   auto compute_row = [&](int y) {
     float* r = response_of(y);
     saddle_response_row(smoothed, y, r);
-    float* m = maxima_of(y);
-    for (int x = border - 1; x <= width - border; ++x) {
-      m[x] = std::max(r[x - 1], std::max(r[x], r[x + 1]));
-    }
+    row_maxima_of(r, border - 1, width - border, maxima_of(y));
   };
   compute_row(border - 1);
   compute_row(border);
   for (int y = border; y < height - border; ++y) {
     compute_row(y + 1);
     const float* here = response_of(y);
-    const float* above = maxima_of(y - 1);
-    const float* middle = maxima_of(y);
-    const float* below = maxima_of(y + 1);
-    for (int x = border; x < width - border; ++x) {
-      const float neighbourhood = std::max(above[x], std::max(middle[x], below[x]));
-      flags[x] = static_cast<std::uint8_t>((here[x] >= threshold) & (here[x] >= neighbourhood));
-    }
+    flag_maxima(here, maxima_of(y - 1), maxima_of(y), maxima_of(y + 1), threshold, border,
+                width - border, flags.data());
     int last_x = -2;
     for (int x = border; x < width - border; x += 8) {
       std::uint64_t block;
@@ -98,10 +108,13 @@ std::vector<SaddleCandidate> find_saddle_candidates(const GrayImageView& smoothe
                      [](const Maximum& a, const Maximum& b) { return a.response > b.response; });
     maxima.resize(tested);
   }
+  const IntegerRing ring(ring_radius_px, smoothed.stride_bytes);
+  RingSamples samples;
   for (const Maximum& m : maxima) {
-    const Eigen::Vector2d position(m.x, m.y);
-    if (auto junction = classify_x_junction(smoothed, position, ring_radius_px, min_contrast)) {
-      candidates.push_back({position, *junction});
+    const std::uint8_t* centre = smoothed.row(m.y) + m.x;
+    ring.sample(centre, &samples);
+    if (auto junction = classify_ring(samples, *centre, min_contrast)) {
+      candidates.push_back({Eigen::Vector2d(m.x, m.y), *junction});
     }
   }
   std::sort(candidates.begin(), candidates.end(),

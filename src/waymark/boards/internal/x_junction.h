@@ -8,6 +8,8 @@
 // only twice, and a thin line crossing the centre has the line's colour at the centre instead
 // of the mid grey of a saddle point.
 
+#include <array>
+#include <cstddef>
 #include <optional>
 
 #include <Eigen/Core>
@@ -23,6 +25,33 @@ struct XJunction {
   // checkerboard corner have their bright diagonal turned by about 90 deg, so their polarities
   // point roughly opposite (negative dot product); diagonal neighbours agree.
   Eigen::Vector2d polarity = Eigen::Vector2d::Zero();
+};
+
+constexpr int kRingSamples = 16;
+// Grey levels on the ring, counter-clockwise on screen from the +x direction.
+using RingSamples = std::array<double, kRingSamples>;
+
+// The X-junction test on a ring already sampled; `centre_grey` is the grey at the centre.
+std::optional<XJunction> classify_ring(const RingSamples& samples, double centre_grey,
+                                       double min_contrast);
+
+// The ring of one radius at integer pixel centres, its bilinear taps computed once: the candidate
+// search tests hundreds of maxima per level, all at integer positions and at the same radius.
+class IntegerRing {
+ public:
+  // For images whose rows are `stride_bytes` apart.
+  IntegerRing(double radius_px, std::ptrdiff_t stride_bytes);
+  // The ring around pixel `centre`, which must lie at least radius + 1 pixels inside the image.
+  void sample(const std::uint8_t* centre, RingSamples* samples) const;
+
+ private:
+  static constexpr int kWeightOne = 256;
+  struct Tap {
+    std::ptrdiff_t offset = 0;  // of the top-left pixel of the 2x2 neighbourhood from the centre
+    int w00 = 0, w01 = 0, w10 = 0, w11 = 0;  // bilinear weights, summing to kWeightOne
+  };
+  std::array<Tap, kRingSamples> taps_;
+  std::ptrdiff_t stride_bytes_;
 };
 
 // Samples 16 points on a circle of `radius_px` around `centre`; nullopt unless they form an
