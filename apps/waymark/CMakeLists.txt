@@ -1,5 +1,6 @@
 add_executable(waymark_cli
   main.cc
+  annotation.cc
   calibrate_command.cc
   check_calibration_command.cc
   checkerboard_record.cc
@@ -7,6 +8,8 @@ add_executable(waymark_cli
   common_options.cc
   demo_command.cc
   detect_command.cc
+  marker_record.cc
+  marker_run.cc
   pose_command.cc
   print_command.cc
   render_command.cc)

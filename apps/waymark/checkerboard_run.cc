@@ -1,23 +1,19 @@
 #include "checkerboard_run.h"
 
 #include <chrono>
-#include <cstdio>
 #include <limits>
 #include <ostream>
-
-#include <opencv2/imgcodecs.hpp>
-#include <opencv2/imgproc.hpp>
 
 #include <waymark/boards/checkerboard_centre.h>
 #include <waymark/boards/checkerboard_detector.h>
 #include <waymark/core/error.h>
 #include <waymark/core/image_view.h>
-#include <waymark/io/atomic_file.h>
 #include <waymark/io/overlay.h>
 #include <waymark/io/result_writer.h>
 #include <waymark/localize/pose_filter.h>
 #include <waymark/pose/planar_pose.h>
 
+#include "annotation.h"
 #include "checkerboard_record.h"
 
 namespace waymark::cli {
@@ -33,24 +29,10 @@ void check_frame_size(const Camera& camera, const Frame& frame) {
   }
 }
 
-void prepare_annotate_dir(const std::filesystem::path& dir) {
-  std::error_code ec;
-  if (std::filesystem::exists(dir, ec) && !std::filesystem::is_directory(dir, ec)) {
-    throw IoError("--annotate " + dir.string() + " is a file, not a folder");
-  }
-  std::filesystem::create_directories(dir, ec);
-  if (ec) throw IoError("cannot create the folder " + dir.string() + ": " + ec.message());
-}
-
 void write_annotation(const std::filesystem::path& dir, const Frame& frame,
                       const CheckerboardFrameReport& report, const std::optional<Camera>& camera,
                       double axis_length_m) {
-  cv::Mat canvas;
-  if (frame.image.channels() == 3) {
-    canvas = frame.image.clone();
-  } else {
-    cv::cvtColor(frame.gray, canvas, cv::COLOR_GRAY2BGR);
-  }
+  cv::Mat canvas = annotation_canvas(frame);
   if (report.detection) {
     draw_numbered_points(canvas, report.detection->corners_px);
     if (report.pose && camera) {
@@ -59,13 +41,7 @@ void write_annotation(const std::filesystem::path& dir, const Frame& frame,
     if (report.centre_px)
       draw_cross(canvas, *report.centre_px, cv::Scalar(0, 255, 255), 12, "centre");
   }
-  char name[32];
-  std::snprintf(name, sizeof name, "frame_%06d.png", frame.index);
-  write_file_atomically(dir / name, [&](const std::filesystem::path& temporary) {
-    if (!cv::imwrite(temporary.string(), canvas)) {
-      throw IoError("cannot write the annotated frame " + (dir / name).string());
-    }
-  });
+  write_annotated_frame(dir, frame, canvas);
 }
 
 }  // namespace

@@ -4,11 +4,12 @@
 
 namespace waymark::cli {
 
-void add_checkerboard_target_option(CLI::App& cmd, std::string& target) {
-  cmd.add_option("--target", target,
-                 "checkerboard:COLSxROWS:SQUARE, COLSxROWS inner corners, e.g. "
-                 "checkerboard:9x6:25mm")
-      ->required();
+CLI::Option* add_checkerboard_target_option(CLI::App& cmd, std::string& target, bool required) {
+  CLI::Option* option = cmd.add_option("--target", target,
+                                       "checkerboard:COLSxROWS:SQUARE, COLSxROWS inner corners, "
+                                       "e.g. checkerboard:9x6:25mm");
+  if (required) option->required();
+  return option;
 }
 
 void add_camera_option(CLI::App& cmd, std::string& camera_file) {

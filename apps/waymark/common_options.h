@@ -11,7 +11,9 @@
 
 namespace waymark::cli {
 
-void add_checkerboard_target_option(CLI::App& cmd, std::string& target);
+// `required` false for commands that can look for other targets instead (detect --family).
+CLI::Option* add_checkerboard_target_option(CLI::App& cmd, std::string& target,
+                                            bool required = true);
 void add_camera_option(CLI::App& cmd, std::string& camera_file);
 // `live` says whether camera:N makes sense for the command (not for calibration).
 void add_inputs_option(CLI::App& cmd, std::vector<std::string>& inputs, bool live);

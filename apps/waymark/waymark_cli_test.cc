@@ -2,9 +2,12 @@
 
 #include <sys/wait.h>
 
+#include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -153,6 +156,9 @@ TEST_F(CliTest, BadInputFailsWithAMessage) {
       {"detect --target checkerboard:9x6:25 " + photo, "unit"},
       {"pose --camera /nonexistent.yml --target checkerboard:9x6:25mm " + photo,
        "/nonexistent.yml"},
+      {"detect --family apriltag_99h1 " + photo, "apriltag_36h11"},
+      {"detect --family apriltag_36h11 --target checkerboard:9x6:25mm " + photo, "excludes"},
+      {"detect " + photo, "--family"},
       {"nosuchcommand", ""},
   };
   for (const Case& c : cases) {
@@ -161,6 +167,56 @@ TEST_F(CliTest, BadInputFailsWithAMessage) {
     EXPECT_NE(r.err.find(c.message_part), std::string::npos) << c.args << "\n" << r.err;
     EXPECT_EQ(r.err.find("terminate"), std::string::npos) << r.err;
   }
+}
+
+// The example scene's three markers of three families, rendered, then found in one pass with
+// the ids and corners of the ground truth.
+TEST_F(CliTest, DetectFindsMarkersOfSeveralFamiliesInOnePass) {
+  const fs::path scene = fs::path(WAYMARK_SOURCE_DIR) / "examples/scenes/markers_desk.yaml";
+  const CliRun rendered = run("render " + scene.string() + " -o " + (dir_ / "desk").string());
+  ASSERT_EQ(rendered.exit_code, 0) << rendered.err;
+  const CliRun r =
+      run("detect --family apriltag_36h11 --family aruco_6x6_250 --family "
+          "apriltag_41h12 " +
+          (dir_ / "desk").string());
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto lines = json_lines(r.out);
+  ASSERT_EQ(lines.size(), 2u);
+  nlohmann::json truth;
+  std::ifstream(dir_ / "desk" / "ground_truth.json") >> truth;
+  const std::map<std::string, std::pair<std::string, int>> expected = {
+      {"tag36h11_7", {"apriltag_36h11", 7}},
+      {"aruco6x6_42", {"aruco_6x6_250", 42}},
+      {"tag41h12_100", {"apriltag_41h12", 100}}};
+  for (std::size_t f = 0; f < lines.size(); ++f) {
+    const auto& markers = lines[f]["markers"];
+    EXPECT_TRUE(lines[f]["detected"].get<bool>());
+    ASSERT_EQ(markers.size(), 3u) << "frame " << f;
+    for (const auto& target : truth["frames"][f]["targets"]) {
+      const auto& [family, id] = expected.at(target["name"].get<std::string>());
+      const auto found = std::find_if(markers.begin(), markers.end(), [&](const auto& m) {
+        return m["family"] == family && m["id"] == id;
+      });
+      ASSERT_NE(found, markers.end()) << family << " " << id << " in frame " << f;
+      EXPECT_EQ((*found)["hamming"], 0);
+      for (int k = 0; k < 4; ++k) {
+        const double dx =
+            (*found)["corners_px"][k][0].get<double>() - target["keypoints_px"][k][0].get<double>();
+        const double dy =
+            (*found)["corners_px"][k][1].get<double>() - target["keypoints_px"][k][1].get<double>();
+        EXPECT_LT(std::hypot(dx, dy), 0.5) << family << " corner " << k << " frame " << f;
+      }
+    }
+  }
+  // CSV: a header and one row per marker.
+  const CliRun csv =
+      run("detect --csv --family apriltag_36h11 --family aruco_6x6_250 --family "
+          "apriltag_41h12 " +
+          (dir_ / "desk").string());
+  ASSERT_EQ(csv.exit_code, 0) << csv.err;
+  EXPECT_EQ(std::count(csv.out.begin(), csv.out.end(), '\n'), 1 + 6);
+  EXPECT_EQ(csv.out.rfind("frame,source,time_s,detected,detect_ms,family,id,hamming,margin,", 0),
+            0u);
 }
 
 TEST_F(CliTest, CorruptImageFailsNamingTheFile) {

@@ -10,7 +10,7 @@ add_executable(waymark_bench_checkerboard
 target_link_libraries(waymark_bench_checkerboard PRIVATE
   waymark_boards waymark_sim waymark_io mrgingham_peer
   opencv_core opencv_imgproc opencv_imgcodecs opencv_calib3d
-  nlohmann_json::nlohmann_json CLI11::CLI11)
+  waymark_bench_common nlohmann_json::nlohmann_json)
 waymark_set_compile_options(waymark_bench_checkerboard)
 
 # Smoke test: the harness runs every method on a tiny set (320x240, one frame of each kind) and

@@ -3,7 +3,6 @@
 // without one (rendered clutter and natural photos), all reproducible from one seed.
 
 #include <cstdint>
-#include <filesystem>
 #include <optional>
 #include <string>
 #include <vector>
@@ -12,6 +11,8 @@
 #include <opencv2/core/mat.hpp>
 
 #include <waymark/boards/checkerboard.h>
+
+#include "natural_photos.h"
 
 namespace waymark::bench {
 
@@ -40,18 +41,12 @@ struct BoardSetSpec {
 // in-plane rotation, random lighting, blur, noise, JPEG, and backgrounds of clutter, `photos` or
 // grey. Camera: 70 degrees horizontal field of view, no distortion.
 std::vector<Frame> render_board_frames(const BoardSetSpec& spec,
-                                       const std::vector<std::filesystem::path>& photos);
+                                       const std::vector<NaturalPhoto>& photos);
 
 // Frames without a board at the given size: `rendered_count` rendered procedural backgrounds
 // (with the same lighting/blur/noise variation as the board frames) followed by every photo in
 // `photos`, converted to grey, scaled to cover the size and centre-cropped.
 std::vector<Frame> make_empty_frames(int width_px, int height_px, int rendered_count,
-                                     const std::vector<std::filesystem::path>& photos,
-                                     std::uint64_t seed);
-
-// OpenCV's sample photos that show no checkerboard (left*/right*, chessboard.png, board.jpg,
-// sudoku.png and the like are left out), in /usr/share/doc/opencv-doc/examples/data. Throws
-// IoError naming the missing file and scripts/setup.sh when one is not there.
-std::vector<std::filesystem::path> natural_photos();
+                                     const std::vector<NaturalPhoto>& photos, std::uint64_t seed);
 
 }  // namespace waymark::bench

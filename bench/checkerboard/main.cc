@@ -4,23 +4,20 @@
 
 #include <algorithm>
 #include <cstdint>
-#include <exception>
 #include <filesystem>
-#include <fstream>
 #include <iostream>
 #include <string>
 #include <thread>
 #include <vector>
 
-#include <CLI/CLI.hpp>
 #include <nlohmann/json.hpp>
 #include <opencv2/core.hpp>
 #include <opencv2/imgcodecs.hpp>
 
 #include <waymark/core/error.h>
-#include <waymark/io/atomic_file.h>
 
 #include "frame_set.h"
+#include "harness_main.h"
 #include "method.h"
 #include "report.h"
 #include "runner.h"
@@ -65,21 +62,6 @@ void save_frames(const std::filesystem::path& dir, const std::string& prefix,
   }
 }
 
-// The 1-minute load average (Linux /proc/loadavg), or -1 where there is none: timings taken
-// while other processes compete for the cores are slower and noisier, so the report says how
-// busy the machine was.
-double load_average() {
-  std::ifstream in("/proc/loadavg");
-  double load = -1;
-  if (!(in >> load)) return -1;
-  return load;
-}
-
-// Atomically, so a failed run never leaves half a report over the last good one.
-void write_json(const std::string& path, const nlohmann::json& json) {
-  write_file_atomically(path, json.dump(1) + "\n");
-}
-
 int run(const Mode& mode, std::uint64_t seed, const RunOptions& run_options,
         const std::string& json_path, const std::string& frames_dir) {
   // Single-threaded, so every method is measured as one core runs it (OpenCV and mrgingham
@@ -88,7 +70,7 @@ int run(const Mode& mode, std::uint64_t seed, const RunOptions& run_options,
 
   const std::vector<Method> methods = {opencv_classic_method(false), opencv_classic_method(true),
                                        opencv_sb_method(), mrgingham_method(), waymark_method()};
-  const std::vector<std::filesystem::path> photos = natural_photos();
+  const std::vector<NaturalPhoto> photos = natural_photos();
   const double square_m = 0.025;
 
   std::cout << "# waymark checkerboard benchmark\n\nmode " << mode.name << ", seed " << seed << ", "
@@ -145,7 +127,7 @@ int run(const Mode& mode, std::uint64_t seed, const RunOptions& run_options,
   json["load_average_start"] = load_at_start;
   json["load_average_end"] = load_at_end;
   std::cout << "load average at end: " << load_at_end << "\n";
-  write_json(json_path, json);
+  write_json_report(json_path, json);
   std::cout << "JSON written to " << json_path << "\n";
   return 0;
 }
@@ -154,36 +136,15 @@ int run(const Mode& mode, std::uint64_t seed, const RunOptions& run_options,
 }  // namespace waymark::bench
 
 int main(int argc, char** argv) {
-  CLI::App app{"waymark checkerboard benchmark: accuracy and speed against OpenCV and mrgingham"};
-  bool quick = false;
-  bool smoke = false;
-  std::uint64_t seed = 20261214;
-  std::string json_path = "bench_checkerboard.json";
-  std::string frames_dir;
-  waymark::bench::RunOptions run_options;
-  app.add_flag("--quick", quick, "a small set that runs in under a minute");
-  app.add_flag("--smoke", smoke, "a tiny set that only checks the harness runs (for ctest)");
-  app.add_option("--seed", seed, "seed of the frame set")->capture_default_str();
-  app.add_option("--json", json_path, "where to write the JSON report")->capture_default_str();
-  app.add_option("--save-frames", frames_dir, "also write every frame as PNG into this folder");
-  app.add_option("--repeats", run_options.repeats, "timed calls per frame (median kept)")
-      ->capture_default_str()
-      ->check(CLI::Range(1, 100));
-  try {
-    app.parse(argc, argv);
-  } catch (const CLI::ParseError& e) {
-    // --help exits 0; a usage error exits 2, as every waymark tool does.
-    return app.exit(e) == 0 ? 0 : 2;
-  }
-
-  try {
-    const waymark::bench::Mode mode = smoke   ? waymark::bench::smoke_mode()
-                                      : quick ? waymark::bench::quick_mode()
-                                              : waymark::bench::full_mode();
-    return waymark::bench::run(mode, seed, run_options, json_path, frames_dir);
-  } catch (const std::exception& e) {
-    // waymark::Error, and the filesystem or OpenCV errors of --save-frames / --json paths.
-    std::cerr << "error: " << e.what() << "\n";
-    return 1;
-  }
+  const waymark::bench::HarnessDescription description{
+      "waymark checkerboard benchmark: accuracy and speed against OpenCV and mrgingham",
+      "bench_checkerboard.json", "a small set that runs in under a minute"};
+  return waymark::bench::harness_main(argc, argv, description, [](const auto& args) {
+    waymark::bench::RunOptions run_options;
+    run_options.repeats = args.repeats;
+    const waymark::bench::Mode mode = args.smoke   ? waymark::bench::smoke_mode()
+                                      : args.quick ? waymark::bench::quick_mode()
+                                                   : waymark::bench::full_mode();
+    return waymark::bench::run(mode, args.seed, run_options, args.json_path, args.frames_dir);
+  });
 }

@@ -1,5 +1,7 @@
 #include "report.h"
 
+#include "statistics.h"
+
 #include <algorithm>
 #include <cmath>
 #include <iomanip>
@@ -8,23 +10,6 @@
 
 namespace waymark::bench {
 namespace {
-
-double median(std::vector<double> values) {
-  if (values.empty()) return std::nan("");
-  const auto mid = values.begin() + static_cast<std::ptrdiff_t>(values.size() / 2);
-  std::nth_element(values.begin(), mid, values.end());
-  if (values.size() % 2 == 1) return *mid;
-  const double upper = *mid;
-  const double lower = *std::max_element(values.begin(), mid);
-  return 0.5 * (lower + upper);
-}
-
-std::string fixed(double value, int digits) {
-  if (std::isnan(value)) return "-";
-  std::ostringstream s;
-  s << std::fixed << std::setprecision(digits) << value;
-  return s.str();
-}
 
 std::string rate(int hits, int total) {
   if (total == 0) return "-";

@@ -1,22 +1,10 @@
 # Runs waymark_bench_checkerboard --smoke and checks its JSON (invoked by ctest with -DBENCH=...
 # -DJSON=...; see CMakeLists.txt).
-file(REMOVE ${JSON})
-execute_process(COMMAND ${BENCH} --smoke --json ${JSON} RESULT_VARIABLE result
-                OUTPUT_VARIABLE output ERROR_VARIABLE errors)
-if(NOT result EQUAL 0)
-  message(FATAL_ERROR "waymark_bench_checkerboard --smoke failed (${result}):\n${output}\n${errors}")
-endif()
-if(NOT output MATCHES "seed [0-9]+" OR NOT output MATCHES "\\| waymark \\|")
-  message(FATAL_ERROR "the report lacks the seed or the waymark row:\n${output}")
-endif()
-file(READ ${JSON} json)
-string(JSON mode GET "${json}" mode)
-string(JSON cell_count LENGTH "${json}" cells)
-if(NOT mode STREQUAL "smoke" OR NOT cell_count EQUAL 10)
+include(${CMAKE_CURRENT_LIST_DIR}/../common/run_harness_smoke.cmake)
+if(NOT cell_count EQUAL 10)
   message(FATAL_ERROR "expected mode smoke and 10 cells (5 methods x 2 grids), got ${mode} and "
                       "${cell_count}")
 endif()
-math(EXPR last "${cell_count} - 1")
 foreach(i RANGE ${last})
   string(JSON method GET "${json}" cells ${i} method)
   string(JSON supported GET "${json}" cells ${i} supported)

@@ -10,71 +10,17 @@
 #include <waymark/core/camera.h>
 #include <waymark/core/error.h>
 #include <waymark/core/rigid3.h>
+#include <waymark/sim/internal/view_randomness.h>
 
 namespace waymark {
 namespace {
+
+using sim_internal::Draw;
 
 constexpr int kPrintPxPerSquare = 10;  // texture resolution; nearest sampling keeps edges exact
 constexpr int kPosesPerDistance = 50;  // placements tried before a new distance/tilt is drawn
 
 double deg_to_rad(double deg) { return deg * std::numbers::pi / 180.0; }
-
-// Decorrelates nearby seeds (seed + i) so every view draws an independent stream.
-std::uint64_t mix_seed(std::uint64_t x) {
-  x += 0x9e3779b97f4a7c15ULL;
-  x = (x ^ (x >> 30)) * 0xbf58476d1ce4e5b9ULL;
-  x = (x ^ (x >> 27)) * 0x94d049bb133111ebULL;
-  return x ^ (x >> 31);
-}
-
-class Draw {
- public:
-  explicit Draw(std::uint64_t seed) : rng_(mix_seed(seed)) {}
-  double uniform(double lo, double hi) {
-    return std::uniform_real_distribution<double>(lo, hi)(rng_);
-  }
-  bool chance(double p) { return uniform(0, 1) < p; }
-  std::uint64_t bits() { return rng_(); }
-
- private:
-  std::mt19937_64 rng_;
-};
-
-void draw_conditions(Draw& draw, int width_px, int height_px, Scene& scene) {
-  Lighting& light = scene.lighting;
-  light.gain = draw.uniform(0.6, 1.2);
-  light.offset_grey = draw.uniform(-20, 30);
-  light.gradient = Eigen::Vector2d(draw.uniform(-0.5, 0.5), draw.uniform(-0.5, 0.5));
-  light.contrast = draw.chance(0.2) ? draw.uniform(0.3, 0.6) : draw.uniform(0.8, 1.0);
-  if (draw.chance(0.2)) {
-    light.specular_centre_px =
-        Eigen::Vector2d(draw.uniform(0, width_px - 1), draw.uniform(0, height_px - 1));
-    light.specular_radius_px = draw.uniform(0.03, 0.15) * width_px;
-    light.specular_peak_grey = draw.uniform(40, 160);
-  }
-  if (draw.chance(0.5)) scene.blur.gaussian_sigma_px = draw.uniform(0.3, 1.5);
-  if (draw.chance(0.15)) {
-    scene.blur.motion_length_px = draw.uniform(1, 5);
-    scene.blur.motion_angle_deg = draw.uniform(0, 180);
-  }
-  scene.noise_sigma_grey = draw.uniform(0, 6);
-  if (draw.chance(0.2)) scene.jpeg_quality = static_cast<int>(draw.uniform(60, 95));
-}
-
-void draw_background(Draw& draw, const std::vector<cv::Mat>& photos, Background& background) {
-  const double pick = draw.uniform(0, 1);
-  if (pick < 0.3 && !photos.empty()) {
-    background.kind = Background::Kind::kImage;
-    background.image = photos[draw.bits() % photos.size()];
-  } else if (pick < 0.8) {
-    background.kind = Background::Kind::kTexture;
-    background.texture_seed = draw.bits();
-    background.grey = draw.uniform(80, 180);
-  } else {
-    background.kind = Background::Kind::kUniform;
-    background.grey = draw.uniform(60, 200);
-  }
-}
 
 // Board facing the camera (its z toward the camera, its y up in the image), then turned in its
 // plane by `spin` and tilted by `tilt` about an axis in its plane at angle `axis`.
@@ -136,7 +82,7 @@ void apply_conditions(Draw& draw, const CheckerboardViewSpec& spec, Scene& scene
     scene.noise_sigma_grey = spec.noise_sigma_grey;
     return;
   }
-  draw_conditions(draw, spec.width_px, spec.height_px, scene);
+  draw_varied_conditions(draw, spec.width_px, spec.height_px, scene);
 }
 
 }  // namespace
@@ -175,7 +121,8 @@ CheckerboardView random_checkerboard_view(const CheckerboardViewSpec& spec, std:
   const Placement placement = draw_placement(draw, spec, camera, board);
   scene.targets.push_back({"board", board.print(kPrintPxPerSquare), placement.camera_from_board});
   if (spec.conditions == CheckerboardViewSpec::Conditions::kVaried) {
-    draw_background(draw, spec.background_photos, scene.background);
+    draw_background(draw, draw_background_choice(draw, !spec.background_photos.empty()),
+                    spec.background_photos, scene.background);
   }
   apply_conditions(draw, spec, scene);
   CheckerboardView view;

@@ -5,6 +5,8 @@
 #include <limits>
 #include <optional>
 
+#include <opencv2/imgproc.hpp>
+
 #include <waymark/sim/internal/background.h>
 #include <waymark/sim/internal/image_effects.h>
 #include <waymark/sim/internal/pixel_sampler.h>
@@ -159,6 +161,27 @@ void trace_targets(const Scene& scene, const std::vector<PlacedTarget>& targets,
                  });
 }
 
+// Multiplies the lit image by each shadow's factor over the shadow's anti-aliased coverage.
+void apply_shadows(const std::vector<Shadow>& shadows, cv::Mat& image) {
+  constexpr int kShift = 8;  // vertices to 1/256 px, as the occluders
+  for (const Shadow& shadow : shadows) {
+    std::vector<cv::Point> polygon;
+    for (const Eigen::Vector2d& p : shadow.polygon_px) {
+      polygon.emplace_back(static_cast<int>(std::lround(p.x() * (1 << kShift))),
+                           static_cast<int>(std::lround(p.y() * (1 << kShift))));
+    }
+    cv::Mat coverage(image.size(), CV_8UC1, cv::Scalar(0));
+    cv::fillPoly(coverage, std::vector<std::vector<cv::Point>>{polygon}, cv::Scalar(255),
+                 cv::LINE_AA, kShift);
+    const float dim = static_cast<float>(1 - shadow.factor) / 255.0f;
+    for (int v = 0; v < image.rows; ++v) {
+      float* row = image.ptr<float>(v);
+      const std::uint8_t* cover = coverage.ptr<std::uint8_t>(v);
+      for (int u = 0; u < image.cols; ++u) row[u] *= 1.0f - dim * cover[u];
+    }
+  }
+}
+
 TargetTruth truth_of(const Scene& scene, const std::vector<PlacedTarget>& targets, int index) {
   const SceneTarget& target = scene.targets[index];
   const Camera& camera = scene.camera;
@@ -209,6 +232,7 @@ RenderedImage render(const Scene& scene, std::uint64_t seed) {
   cv::Mat image = sim_internal::render_background(scene.background, width, height);
   if (!targets.empty()) trace_targets(scene, targets, image);
   sim_internal::apply_lighting(scene.lighting, image);
+  apply_shadows(scene.shadows, image);
   sim_internal::paint_occluders(scene.occluders, image);
   sim_internal::apply_blur(scene.blur, image);
   sim_internal::add_noise(scene.noise_sigma_grey, seed, image);

@@ -454,6 +454,28 @@ TEST(Renderer, GradientRaisesTheLightAcrossTheImage) {
   EXPECT_EQ(gray.at<std::uint8_t>(239, 319), 110);  // 100 * (1 + 0.2 - 0.1)
 }
 
+TEST(Renderer, ShadowDimsTheLightInsideItsPolygonOnly) {
+  Scene scene;
+  scene.camera = pinhole_camera();
+  scene.background.grey = 200;
+  scene.lighting.gain = 0.9;
+  // A half-plane x < 100.25 (reaching past the image), keeping 40 % of the light.
+  Shadow shadow;
+  shadow.polygon_px = {{-10, -10}, {100.25, -10}, {100.25, 250}, {-10, 250}};
+  shadow.factor = 0.4;
+  scene.shadows.push_back(shadow);
+  const cv::Mat gray = render(scene, 1).gray;
+  EXPECT_EQ(gray.at<std::uint8_t>(120, 50), 72);    // 200 * 0.9 * 0.4
+  EXPECT_EQ(gray.at<std::uint8_t>(120, 98), 72);    // just inside
+  EXPECT_EQ(gray.at<std::uint8_t>(120, 102), 180);  // just outside: 200 * 0.9
+  EXPECT_EQ(gray.at<std::uint8_t>(5, 150), 180);
+  // The edge pixels are between the two (anti-aliased as the occluders are).
+  EXPECT_GE(gray.at<std::uint8_t>(120, 100), 72);
+  EXPECT_LE(gray.at<std::uint8_t>(120, 101), 180);
+  scene.shadows.front().factor = 1.0;  // would not be a shadow
+  EXPECT_THROW(render(scene, 1), InvalidArgument);
+}
+
 TEST(Renderer, TextureBackgroundDependsOnItsOwnSeedOnly) {
   Scene scene;
   scene.camera = pinhole_camera();

@@ -92,6 +92,13 @@ void Occluder::validate() const {
   require(std::isfinite(grey) && grey >= 0 && grey <= 255, "occluder grey must be in 0..255");
 }
 
+void Shadow::validate() const {
+  require(polygon_px.size() >= 3, "a shadow polygon needs at least 3 vertices");
+  for (const auto& v : polygon_px) require(finite(v), "shadow vertices must be finite");
+  require(std::isfinite(factor) && factor >= 0 && factor < 1,
+          "shadow factor must be in [0, 1) (the light left inside the shadow)");
+}
+
 void Background::validate() const {
   require(std::isfinite(grey) && grey >= 0 && grey <= 255, "background grey must be in 0..255");
   if (kind == Kind::kImage) {
@@ -123,6 +130,13 @@ void Scene::validate() const {
   blur.validate();
   require(std::isfinite(noise_sigma_grey) && noise_sigma_grey >= 0,
           "scene noise_sigma_grey must be >= 0");
+  for (std::size_t i = 0; i < shadows.size(); ++i) {
+    try {
+      shadows[i].validate();
+    } catch (const InvalidArgument& e) {
+      throw InvalidArgument("shadow " + std::to_string(i) + ": " + e.what());
+    }
+  }
   for (std::size_t i = 0; i < occluders.size(); ++i) {
     try {
       occluders[i].validate();

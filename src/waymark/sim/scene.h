@@ -8,10 +8,11 @@
 // The image is formed in this order, which is also the order of the fields' effects:
 //   1. targets over the background (box-filtered pixels, exact geometry) -> 0..255
 //   2. lighting: contrast about mid grey, then gain x gradient, offset, specular hot spot
-//   3. occluders painted with their own grey (they are not lit)
-//   4. Gaussian blur, then linear motion blur
-//   5. Gaussian sensor noise, rounding and saturation to 0..255
-//   6. JPEG compression (optional)
+//   3. shadows: the lit image multiplied by each shadow's factor inside its polygon
+//   4. occluders painted with their own grey (they are not lit)
+//   5. Gaussian blur, then linear motion blur
+//   6. Gaussian sensor noise, rounding and saturation to 0..255
+//   7. JPEG compression (optional)
 
 #include <cstdint>
 #include <string>
@@ -89,6 +90,21 @@ struct Occluder {
   void validate() const;
 };
 
+// A shadow cast across the scene (a person, a shelf edge between the lamp and the marker): inside
+// the polygon the lit image (targets and background, after Lighting) is multiplied by `factor`,
+// so a shadow edge across a marker is a step in the light that no global or coarse local
+// threshold follows. The edge is anti-aliased and sharp (no penumbra); blur softens it with the
+// rest of the image. Occluders are painted after shadows and are not darkened.
+struct Shadow {
+  // >= 3 vertices, pixel coordinates, any winding (a half-plane: a polygon reaching beyond the
+  // image).
+  std::vector<Eigen::Vector2d> polygon_px;
+  // Light left inside the shadow, in [0, 1): 0.4 keeps 40 %. Default 0.5.
+  double factor = 0.5;
+
+  void validate() const;
+};
+
 // What the camera sees where no target is.
 struct Background {
   enum class Kind {
@@ -114,6 +130,7 @@ struct Scene {
   Blur blur;
   // Standard deviation of additive Gaussian sensor noise, grey levels. Default 0 (none).
   double noise_sigma_grey = 0.0;
+  std::vector<Shadow> shadows;
   std::vector<Occluder> occluders;
   // JPEG quality 1..100 applied to the final image; 0 = no compression (default).
   int jpeg_quality = 0;
@@ -131,7 +148,7 @@ struct Scene {
   int supersample = 4;
   int edge_supersample = 16;
 
-  // Throws InvalidArgument naming the first bad field (and target or occluder index).
+  // Throws InvalidArgument naming the first bad field (and target, shadow or occluder index).
   void validate() const;
 };
 

@@ -13,8 +13,13 @@ namespace waymark {
 // any resolution, so this only needs to be a whole number of pixels per square.
 inline constexpr int kCheckerboardPrintPxPerSquare = 8;
 
+// Print pixels per marker cell, for the same reason.
+inline constexpr int kMarkerPrintPxPerCell = 4;
+
 // "checkerboard:9x6:25mm" -> the board with a one-square white quiet zone on every side, its
-// inner corners as keypoints (boards/checkerboard.h gives their order). Throws InvalidArgument
+// inner corners as keypoints (boards/checkerboard.h gives their order).
+// "marker:apriltag_36h11:7:80mm" -> the marker with its quiet zone, the printed square's corners
+// as keypoints (markers/marker_print.h). Throws InvalidArgument
 // naming the spec and the forms accepted when the text is no known target.
 TargetPrint target_print_from_spec(std::string_view spec);
 

@@ -4,7 +4,7 @@
 #include <array>
 #include <cmath>
 
-#include <waymark/boards/internal/bilinear.h>
+#include <waymark/core/bilinear.h>
 
 namespace waymark::internal {
 namespace {

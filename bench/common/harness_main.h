@@ -1,0 +1,42 @@
+#pragma once
+// What every benchmark harness's main() shares: the command line (--quick, --smoke, --seed,
+// --json, --save-frames, --repeats), the exit codes of every waymark tool (0, 2 for usage, 1 for
+// failures with "error: ..."), the machine's load in the report, and the atomic JSON write.
+
+#include <cstdint>
+#include <functional>
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+namespace waymark::bench {
+
+struct HarnessArgs {
+  bool quick = false;
+  bool smoke = false;
+  std::uint64_t seed = 20261214;
+  std::string json_path;
+  std::string frames_dir;  // empty: frames are not saved
+  int repeats = 3;         // timed calls per frame, the median kept
+};
+
+struct HarnessDescription {
+  std::string title;              // the --help line
+  std::string default_json_path;  // e.g. "bench_markers.json"
+  std::string quick_help;         // what --quick runs
+  int default_repeats = 3;
+};
+
+// Parses the command line and calls `run`; returns main()'s exit code. Exceptions from `run`
+// (waymark::Error, filesystem and OpenCV errors of the output paths) print "error: ..." and give 1.
+int harness_main(int argc, char** argv, const HarnessDescription& description,
+                 const std::function<int(const HarnessArgs&)>& run);
+
+// The 1-minute load average (Linux /proc/loadavg), or -1 where there is none: timings taken while
+// other processes compete for the cores are slower and noisier, so reports say how busy it was.
+double load_average();
+
+// Atomically, so a failed run never leaves half a report over the last good one.
+void write_json_report(const std::string& path, const nlohmann::json& json);
+
+}  // namespace waymark::bench

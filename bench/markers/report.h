@@ -1,0 +1,48 @@
+#pragma once
+// Turns the per-frame results into the numbers we quote: a markdown table per bucket, waymark's
+// speed against the faster peer at its default settings, and a JSON document with the summary
+// and every frame.
+
+#include <optional>
+#include <ostream>
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+#include <nlohmann/json.hpp>
+
+#include "runner.h"
+
+namespace waymark::bench {
+
+struct CellStats {
+  int frames = 0;
+  int markers = 0;
+  int correct = 0;
+  int false_positives = 0;
+  double detection_rate = 0;  // correct / markers (NaN without markers)
+  double corner_rmse_px = 0;  // over every corner of the correct detections (NaN when none)
+  double corner_median_px = 0;
+  Eigen::Vector2d mean_offset_px = Eigen::Vector2d::Zero();  // mean (detected - truth)
+  double ms_median = 0;  // median over the frames of each frame's median time
+  int errors = 0;
+};
+
+CellStats compute_stats(const Cell& cell);
+
+// The peers whose default configuration the aims compare with.
+inline const std::vector<std::string> kDefaultPeers = {"apriltag_d2", "opencv"};
+
+// How many times faster `method` is than the faster of kDefaultPeers in the same bucket
+// (> 1: faster), and which peer that is; nullopt when the method or no such peer ran.
+std::optional<std::pair<double, std::string>> speed_ratio(const std::vector<Cell>& cells,
+                                                          const std::string& method);
+
+// One markdown table for the cells of one bucket (as run_bucket returns them), then the speed
+// line of `ratio_method`.
+void print_markdown(std::ostream& out, const std::vector<Cell>& cells,
+                    const std::string& ratio_method);
+
+nlohmann::json cells_to_json(const std::vector<Cell>& cells, const std::string& ratio_method);
+
+}  // namespace waymark::bench

@@ -1,0 +1,31 @@
+#pragma once
+// Matches a method's detections with the ground truth of one frame. Honest by construction: a
+// detection counts only with the right family and id and all four corners, in waymark's order
+// (TL, TR, BR, BL as printed), within the tolerance of the true ones; every other detection is
+// a false positive (no marker there, a wrong id, wrong corners or the same marker twice).
+
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "frame_set.h"
+#include "method.h"
+
+namespace waymark::bench {
+
+struct FrameScore {
+  int markers = 0;          // markers in the frame
+  int correct = 0;          // markers found with the right family, id and corners
+  int false_positives = 0;  // detections that are not correct
+  // For every corner of every correct detection: distance to the truth (px) and signed offset
+  // (detected - truth), which would reveal a different pixel convention.
+  std::vector<double> corner_errors_px;
+  Eigen::Vector2d offset_sum_px = Eigen::Vector2d::Zero();
+  // Per marker in the frame's order: found correctly.
+  std::vector<bool> found;
+};
+
+FrameScore score_frame(const std::vector<Detection>& detections,
+                       const std::vector<TruthMarker>& truth, double tolerance_px);
+
+}  // namespace waymark::bench

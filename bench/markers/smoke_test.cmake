@@ -1,0 +1,30 @@
+# Runs waymark_bench_markers --smoke and checks its JSON (invoked by ctest with -DBENCH=...
+# -DJSON=...; see CMakeLists.txt).
+include(${CMAKE_CURRENT_LIST_DIR}/../common/run_harness_smoke.cmake)
+# 7 methods (waymark, waymark_d2, waymark_d4, apriltag_d2, apriltag_d1, opencv, opencv_subpix)
+# x 3 buckets.
+if(NOT cell_count EQUAL 21)
+  message(FATAL_ERROR "expected mode smoke and 21 cells (7 methods x 3 buckets), got ${mode} and "
+                      "${cell_count}")
+endif()
+foreach(i RANGE ${last})
+  string(JSON method GET "${json}" cells ${i} method)
+  string(JSON bucket GET "${json}" cells ${i} bucket)
+  string(JSON supported GET "${json}" cells ${i} supported)
+  if(NOT supported)
+    message(FATAL_ERROR "${method} did not run on ${bucket}")
+  endif()
+  # Every supported cell ran on every frame of its bucket (one each; the empty bucket one).
+  string(JSON frame_count LENGTH "${json}" cells ${i} frames)
+  if(NOT frame_count EQUAL 1)
+    message(FATAL_ERROR "${method} on ${bucket}: expected 1 frame, got ${frame_count}")
+  endif()
+  string(JSON rate_type TYPE "${json}" cells ${i} detection_rate)
+  if(bucket STREQUAL "empty")
+    if(NOT rate_type STREQUAL "NULL")
+      message(FATAL_ERROR "${method} on empty: a detection rate without markers")
+    endif()
+  elseif(NOT rate_type STREQUAL "NUMBER")
+    message(FATAL_ERROR "${method} on ${bucket}: no detection rate")
+  endif()
+endforeach()

@@ -1,0 +1,19 @@
+waymark_add_module(detect
+  SOURCES marker_detector.cc
+          internal/cell_decoding.cc
+          internal/cell_sampling.cc
+          internal/edge_refinement.cc
+          internal/grid_check.cc
+          internal/line_fit.cc
+          internal/quad_candidates.cc
+          internal/quad_fit.cc
+          internal/threshold.cc
+  DEPENDS waymark_core waymark_markers opencv_imgproc)
+
+if(WAYMARK_BUILD_TESTS)
+  waymark_add_test(detect marker_detector_ids_test.cc)
+  waymark_add_test(detect marker_detector_false_positive_test.cc DEPENDS opencv_imgcodecs)
+  waymark_add_test(detect marker_detector_rendered_test.cc DEPENDS waymark_sim)
+  waymark_add_test(detect marker_detector_rotation_test.cc DEPENDS waymark_sim)
+  waymark_add_test(detect marker_detector_options_test.cc)
+endif()

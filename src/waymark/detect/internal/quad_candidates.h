@@ -1,0 +1,33 @@
+#pragma once
+// Segmentation: the quads in an image that may be marker borders, found once for all families.
+
+#include <vector>
+
+#include <opencv2/core/mat.hpp>
+
+#include <waymark/detect/internal/quad_fit.h>
+
+namespace waymark::internal {
+
+struct QuadCandidate {
+  // Corners in full-resolution pixels, clockwise on screen, first corner arbitrary; placed on the
+  // dark/light edge (not on the boundary pixel centres).
+  Quad corners_px;
+  // true: a dark square on light (a classic border's outside edge); false: a light square inside
+  // a dark ring (a reversed border's inner edge).
+  bool dark_inside = true;
+};
+
+struct QuadSearch {
+  int decimation = 1;              // the image given is the full image shrunk by this factor
+  int min_contrast_grey = 20;      // threshold.h
+  double min_side_px = 8;          // full-resolution pixels
+  bool want_dark_inside = true;    // look for outer boundaries of dark blobs
+  bool want_light_inside = false;  // look for boundaries of light holes in dark blobs
+};
+
+// The quads of `gray` (the searched, possibly decimated, image), in a deterministic order.
+// Blobs are rejected early and cheaply by size and convexity before any line fitting.
+std::vector<QuadCandidate> find_quad_candidates(const cv::Mat& gray, const QuadSearch& search);
+
+}  // namespace waymark::internal

@@ -1,0 +1,275 @@
+#include <waymark/detect/marker_detector.h>
+
+#include <algorithm>
+#include <cmath>
+#include <optional>
+#include <set>
+#include <thread>
+
+#include <opencv2/imgproc.hpp>
+
+#include <waymark/core/error.h>
+#include <waymark/core/homography.h>
+#include <waymark/detect/internal/cell_decoding.h>
+#include <waymark/detect/internal/edge_refinement.h>
+#include <waymark/detect/internal/grid_check.h>
+#include <waymark/detect/internal/quad_candidates.h>
+#include <waymark/markers/code_lookup.h>
+
+namespace waymark {
+namespace {
+
+using internal::Quad;
+
+// Families that are sampled alike: same grid, same border square, same polarity.
+struct Layout {
+  int cells = 0;
+  int border_offset = 0;
+  int border_side = 0;
+  bool dark_inside = true;
+  std::vector<std::size_t> decoders;  // indices into Impl::decoders
+};
+
+struct Found {
+  MarkerDetection detection;
+  std::size_t family_index = 0;
+  Eigen::Vector2d centre_px;
+  double side_px = 0;
+};
+
+// Better of two readings of one marker: fewer corrected bits, then the clearer cells.
+bool better(const Found& a, const Found& b) {
+  if (a.detection.hamming != b.detection.hamming) return a.detection.hamming < b.detection.hamming;
+  return a.detection.margin > b.detection.margin;
+}
+
+// Whether two readings are of one marker: about the same centre and size.
+bool same_place(const Found& a, const Found& b) {
+  const double ratio = a.side_px / b.side_px;
+  return ratio > 0.7 && ratio < 1.4 &&
+         (a.centre_px - b.centre_px).norm() < 0.3 * std::min(a.side_px, b.side_px);
+}
+
+double mean_side(const Quad& quad) {
+  double sum = 0;
+  for (int k = 0; k < 4; ++k) sum += (quad[k] - quad[(k + 1) % 4]).norm();
+  return sum / 4;
+}
+
+}  // namespace
+
+void MarkerDetectorOptions::validate() const {
+  if (families.empty()) {
+    throw InvalidArgument("MarkerDetectorOptions.families is empty: name at least one family");
+  }
+  std::set<std::string> seen;
+  for (const std::string& name : families) {
+    marker_family(name);  // throws for an unknown name
+    if (!seen.insert(name).second) {
+      throw InvalidArgument("MarkerDetectorOptions.families lists '" + name +
+                            "' twice: give each family once");
+    }
+  }
+  if (max_bit_errors < -1) {
+    throw InvalidArgument("MarkerDetectorOptions.max_bit_errors is " +
+                          std::to_string(max_bit_errors) +
+                          ": use -1 (each family's bound) or a count >= 0");
+  }
+  if (decimation < 1 || decimation > 8) {
+    throw InvalidArgument("MarkerDetectorOptions.decimation is " + std::to_string(decimation) +
+                          ": use an integer from 1 (full resolution) to 8");
+  }
+  if (threads < 1) {
+    throw InvalidArgument("MarkerDetectorOptions.threads is " + std::to_string(threads) +
+                          ": use 1 or more");
+  }
+  if (min_contrast_grey < 1 || min_contrast_grey > 255) {
+    throw InvalidArgument("MarkerDetectorOptions.min_contrast_grey is " +
+                          std::to_string(min_contrast_grey) + ": use 1..255 grey levels");
+  }
+  if (!(min_side_px >= 4) || !std::isfinite(min_side_px)) {
+    throw InvalidArgument("MarkerDetectorOptions.min_side_px is " + std::to_string(min_side_px) +
+                          ": use a finite side of at least 4 px");
+  }
+  if (!(max_border_error_fraction >= 0 && max_border_error_fraction <= 0.5)) {
+    throw InvalidArgument("MarkerDetectorOptions.max_border_error_fraction is " +
+                          std::to_string(max_border_error_fraction) + ": use 0..0.5");
+  }
+}
+
+struct MarkerDetector::Impl {
+  MarkerDetectorOptions options;
+  std::vector<internal::FamilyDecoder> decoders;  // in the options' order
+  std::vector<Layout> layouts;
+  internal::QuadSearch search;
+
+  explicit Impl(MarkerDetectorOptions opts) : options(std::move(opts)) {
+    options.validate();
+    double smallest_border_ratio = 1;
+    for (const std::string& name : options.families) {
+      const MarkerFamily& family = marker_family(name);
+      const int bits = options.max_bit_errors < 0
+                           ? family.max_correctable_bits()
+                           : std::min(options.max_bit_errors, family.max_correctable_bits());
+      decoders.emplace_back(family, bits);
+      const bool dark_inside = family.border_polarity() == BorderPolarity::kBlackInside;
+      smallest_border_ratio =
+          std::min(smallest_border_ratio,
+                   static_cast<double>(family.border_side_cells()) / family.grid_cells());
+      auto same = [&](const Layout& l) {
+        return l.cells == family.grid_cells() && l.border_offset == family.border_offset_cells() &&
+               l.border_side == family.border_side_cells() && l.dark_inside == dark_inside;
+      };
+      auto it = std::find_if(layouts.begin(), layouts.end(), same);
+      if (it == layouts.end()) {
+        layouts.push_back(Layout{family.grid_cells(),
+                                 family.border_offset_cells(),
+                                 family.border_side_cells(),
+                                 dark_inside,
+                                 {}});
+        it = layouts.end() - 1;
+      }
+      it->decoders.push_back(decoders.size() - 1);
+      (dark_inside ? search.want_dark_inside : search.want_light_inside) = true;
+    }
+    if (!std::any_of(layouts.begin(), layouts.end(),
+                     [](const Layout& l) { return l.dark_inside; })) {
+      search.want_dark_inside = false;
+    }
+    search.decimation = options.decimation;
+    search.min_contrast_grey = options.min_contrast_grey;
+    search.min_side_px = std::max(4.0, options.min_side_px * smallest_border_ratio);
+  }
+
+  std::optional<Found> read_quad(const cv::Mat& gray, const internal::QuadCandidate& quad) const;
+};
+
+std::optional<Found> MarkerDetector::Impl::read_quad(const cv::Mat& gray,
+                                                     const internal::QuadCandidate& quad) const {
+  const internal::DecodeLimits limits{options.max_border_error_fraction,
+                                      0.5 * options.min_contrast_grey};
+  std::optional<Found> best;
+  for (const Layout& layout : layouts) {
+    if (layout.dark_inside != quad.dark_inside) continue;
+    Quad corners = quad.corners_px;
+    if (options.refine_corners) {
+      // The segmentation places sides to about a searched pixel.
+      const double max_shift_px = 1.5 * options.decimation;
+      const std::optional<Quad> refined =
+          internal::refine_quad(gray, corners, quad.dark_inside, layout.border_side, max_shift_px);
+      if (!refined) continue;
+      corners = *refined;
+    }
+    const double o = layout.border_offset;
+    const double e = layout.border_offset + layout.border_side;
+    const std::optional<Homography> grid_to_image =
+        Homography::from_points({Eigen::Vector2d(o, o), Eigen::Vector2d(e, o),
+                                 Eigen::Vector2d(e, e), Eigen::Vector2d(o, e)},
+                                corners);
+    if (!grid_to_image) continue;
+    const std::optional<internal::CellGreys> greys =
+        internal::sample_cells(gray, *grid_to_image, layout.cells);
+    if (!greys) continue;
+    for (std::size_t index : layout.decoders) {
+      const std::optional<internal::DecodedCells> decoded = decoders[index].decode(*greys, limits);
+      if (!decoded) continue;
+      const MarkerFamily& family = decoders[index].family();
+      const std::uint64_t sampled_code =
+          family.rotate(family.code(decoded->match.id), decoded->match.rotation);
+      if (!internal::cell_edges_agree(gray, *grid_to_image, family, sampled_code, *greys,
+                                      decoded->levels)) {
+        continue;
+      }
+      const double g = layout.cells;
+      const Quad printed = {
+          grid_to_image->map(Eigen::Vector2d(0, 0)), grid_to_image->map(Eigen::Vector2d(g, 0)),
+          grid_to_image->map(Eigen::Vector2d(g, g)), grid_to_image->map(Eigen::Vector2d(0, g))};
+      Found found;
+      found.family_index = index;
+      found.detection.family = &decoders[index].family();
+      found.detection.id = decoded->match.id;
+      found.detection.corners_px = marker_corners_from_quad(printed, decoded->match.rotation);
+      found.detection.hamming = decoded->match.hamming;
+      found.detection.margin = decoded->margin;
+      found.centre_px = 0.25 * (printed[0] + printed[1] + printed[2] + printed[3]);
+      found.side_px = mean_side(printed);
+      if (!best || better(found, *best)) best = found;
+    }
+  }
+  return best;
+}
+
+MarkerDetector::MarkerDetector(MarkerDetectorOptions options)
+    : impl_(std::make_unique<Impl>(std::move(options))) {}
+MarkerDetector::~MarkerDetector() = default;
+MarkerDetector::MarkerDetector(MarkerDetector&&) noexcept = default;
+MarkerDetector& MarkerDetector::operator=(MarkerDetector&&) noexcept = default;
+
+std::vector<MarkerDetection> MarkerDetector::detect(const GrayImageView& image) const {
+  if (image.empty()) return {};
+  // A header over the caller's pixels; nothing writes to it.
+  const cv::Mat gray(image.height, image.width, CV_8UC1, const_cast<std::uint8_t*>(image.data),
+                     static_cast<std::size_t>(image.stride_bytes));
+  cv::Mat searched = gray;
+  if (impl_->options.decimation > 1) {
+    const int d = impl_->options.decimation;
+    cv::resize(gray, searched, cv::Size(gray.cols / d, gray.rows / d), 0, 0, cv::INTER_AREA);
+  }
+  const std::vector<internal::QuadCandidate> candidates =
+      internal::find_quad_candidates(searched, impl_->search);
+
+  std::vector<std::optional<Found>> results(candidates.size());
+  auto work = [&](std::size_t first, std::size_t step) {
+    for (std::size_t i = first; i < candidates.size(); i += step) {
+      results[i] = impl_->read_quad(gray, candidates[i]);
+    }
+  };
+  const std::size_t threads =
+      std::min<std::size_t>(static_cast<std::size_t>(impl_->options.threads),
+                            std::max<std::size_t>(1, candidates.size() / 16));
+  if (threads <= 1) {
+    work(0, 1);
+  } else {
+    std::vector<std::thread> pool;
+    for (std::size_t t = 1; t < threads; ++t) pool.emplace_back(work, t, threads);
+    work(0, threads);
+    for (std::thread& thread : pool) thread.join();
+  }
+
+  // One marker can be read from several boundaries (a reversed border's ring gives two); keep the
+  // best reading of each place. Readings sorted by x meet only neighbours within the largest side.
+  std::vector<Found> readings;
+  for (std::optional<Found>& result : results) {
+    if (result) readings.push_back(std::move(*result));
+  }
+  std::sort(readings.begin(), readings.end(),
+            [](const Found& a, const Found& b) { return a.centre_px.x() < b.centre_px.x(); });
+  double largest_side = 0;
+  for (const Found& r : readings) largest_side = std::max(largest_side, r.side_px);
+  std::vector<bool> dropped(readings.size(), false);
+  for (std::size_t i = 0; i < readings.size(); ++i) {
+    for (std::size_t j = i + 1; j < readings.size() && !dropped[i]; ++j) {
+      if (readings[j].centre_px.x() - readings[i].centre_px.x() > 0.3 * largest_side) break;
+      if (dropped[j] || !same_place(readings[i], readings[j])) continue;
+      dropped[better(readings[j], readings[i]) ? i : j] = true;
+    }
+  }
+  std::vector<Found> found;
+  for (std::size_t i = 0; i < readings.size(); ++i) {
+    if (!dropped[i]) found.push_back(readings[i]);
+  }
+  std::sort(found.begin(), found.end(), [](const Found& a, const Found& b) {
+    if (a.family_index != b.family_index) return a.family_index < b.family_index;
+    if (a.detection.id != b.detection.id) return a.detection.id < b.detection.id;
+    if (a.centre_px.y() != b.centre_px.y()) return a.centre_px.y() < b.centre_px.y();
+    return a.centre_px.x() < b.centre_px.x();
+  });
+  std::vector<MarkerDetection> detections;
+  detections.reserve(found.size());
+  for (const Found& f : found) detections.push_back(f.detection);
+  return detections;
+}
+
+const MarkerDetectorOptions& MarkerDetector::options() const { return impl_->options; }
+
+}  // namespace waymark

@@ -1,0 +1,107 @@
+#pragma once
+// The square-marker detector: finds every marker of the configured families in a grayscale image
+// in one pass (the image is thresholded, segmented and fitted with quads once; each quad is
+// sampled once per distinct cell layout and looked up in every family of that layout).
+//
+// Corners. A detection's corners are the corners of the marker's printed square (family.h: the
+// outer edge of its outermost cells, quiet zone excluded), ordered top-left, top-right,
+// bottom-right, bottom-left as printed, in pixels ((0,0) = centre of the top-left pixel). They
+// are the image of marker_corners_in_marker(side) (marker_geometry.h), so a pose needs only the
+// marker size, for every family. For reversed-border families (apriltag_41h12 ...) the detector
+// sees the inner border square and maps it out through the quad's homography.
+
+#include <array>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include <waymark/core/image_view.h>
+#include <waymark/markers/family.h>
+
+namespace waymark {
+
+struct MarkerDetectorOptions {
+  // Family names (family.h grammar), at least one, no repeats. Default: apriltag_36h11.
+  std::vector<std::string> families{"apriltag_36h11"};
+  // Bit errors a match may have, per family: min(max_bit_errors, family.max_correctable_bits()).
+  // Lower = fewer false positives from noise, fewer worn/blurred markers recovered. -1 (default)
+  // = each family's max_correctable_bits(), which within the rotation-aware minimum Hamming
+  // distance never confuses two ids.
+  int max_bit_errors = -1;
+  // Speed/range knob: quads are searched on the image shrunk by this factor (area averaging),
+  // then every corner is refined and every cell sampled on the full-resolution image, so corner
+  // accuracy does not depend on it. 2 cuts the search cost (about a quarter of the pixels) but
+  // misses more small markers. Measured numbers per setting: see the end of this file.
+  // Integer 1..8, default 1.
+  int decimation = 1;
+  // Threads for the per-quad work (refinement, sampling, decoding). The result is identical for
+  // every value. Integer >= 1, default 1.
+  int threads = 1;
+  // Least grey range (max - min over about 12 x 12 px of the searched image) where an edge can
+  // be: lower finds fainter markers (haze, contrast 0.2) at the cost of more candidates in flat,
+  // noisy regions; higher skips more texture. Grey levels 1..255, default 20.
+  int min_contrast_grey = 20;
+  // Smallest printed-square side searched, full-resolution pixels. Raise it to skip small clutter
+  // (faster on textured scenes) when markers are known to be large. Default 8, at least 4.
+  double min_side_px = 8;
+  // Fraction of a family's fixed cells (its black border, white rings and the quiet-zone ring
+  // around a black border) that may show the wrong colour, as where a hand or a cable covers part
+  // of the border. 0 rejects any covered border cell; the bounded bit correction still guards the
+  // id. 0..0.5, default 0.2.
+  double max_border_error_fraction = 0.2;
+  // Sub-pixel corner refinement on the full-resolution image (edge profiles across each side,
+  // robust line fits, intersections). Turning it off saves ~10 % of the time and leaves corners
+  // at the segmentation's accuracy (about half a searched pixel): only for a quick look.
+  // Default true.
+  bool refine_corners = true;
+
+  void validate() const;
+};
+
+struct MarkerDetection {
+  const MarkerFamily* family = nullptr;  // one of the configured families (never null)
+  int id = 0;
+  // Printed square's corners TL, TR, BR, BL as printed (file comment), sub-pixel.
+  std::array<Eigen::Vector2d, 4> corners_px;
+  // Bits corrected to reach the code of `id` (0 .. the family's bound).
+  int hamming = 0;
+  // Decision margin: how clearly the sampled cells were black or white, the smallest over the
+  // data cells of |cell grey - threshold| in grey levels (0 = a cell right at the threshold).
+  double margin = 0;
+};
+
+class MarkerDetector {
+ public:
+  // Builds the code lookups for the families (tens of ms for the largest): build one detector
+  // and reuse it. Throws InvalidArgument for bad options.
+  explicit MarkerDetector(MarkerDetectorOptions options = {});
+  ~MarkerDetector();
+  MarkerDetector(MarkerDetector&&) noexcept;
+  MarkerDetector& operator=(MarkerDetector&&) noexcept;
+
+  // Every marker found, sorted by family (in the options' order) then id. Nothing found is an
+  // empty vector, not an error. const and reentrant: several threads may share one detector.
+  std::vector<MarkerDetection> detect(const GrayImageView& image) const;
+
+  const MarkerDetectorOptions& options() const;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+// Measured speed and recall per decimation (single thread, Release, g++ 12, on a shared 2-core
+// machine under load, so the fastest of 30 runs is given beside the median): sim/marker_views.h,
+// kVaried conditions on textured backgrounds, 4 apriltag_36h11 markers of 10..120 px per frame,
+// 10 frames per size; "found" counts markers over the 10 frames.
+//   decimation  640x480              1280x720             1920x1080
+//   1           2.2 / 4.7 ms, 35/40  5.2 / 6.8 ms, 40/40  8.0 / 11.0 ms, 40/40
+//   2           1.1 / 1.6 ms, 29/40  2.5 / 3.3 ms, 33/40  4.0 / 4.7 ms, 33/40
+//   3           0.9 / 1.5 ms, 26/40  3.0 / 3.7 ms, 26/40  4.0 / 4.7 ms, 31/40
+// Decimation loses the smallest markers first; corner accuracy is the same at every setting.
+// Sensor noise (sigma >= 10 grey levels) costs the most time at decimation 1, as every speck
+// becomes a contour (about 20 ms at 640x480): use 2 there.
+
+}  // namespace waymark

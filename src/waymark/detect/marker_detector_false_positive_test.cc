@@ -1,0 +1,88 @@
+// Nothing is detected where there is no marker: seeded noise and natural photos, with every family
+// configured at once (the loosest setting for false positives).
+#include <waymark/detect/marker_detector.h>
+
+#include <algorithm>
+#include <filesystem>
+#include <string>
+
+#include <gtest/gtest.h>
+#include <opencv2/core.hpp>
+#include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
+
+namespace waymark {
+namespace {
+
+MarkerDetectorOptions all_families() {
+  MarkerDetectorOptions options;
+  options.families.clear();
+  for (std::string_view name : marker_family_names()) options.families.emplace_back(name);
+  return options;
+}
+
+std::string describe(const std::vector<MarkerDetection>& detections) {
+  std::string text;
+  for (const MarkerDetection& d : detections) {
+    text += std::string(d.family->name()) + " id " + std::to_string(d.id) + " at (" +
+            std::to_string(d.corners_px[0].x()) + ", " + std::to_string(d.corners_px[0].y()) +
+            "); ";
+  }
+  return text;
+}
+
+TEST(MarkerDetectorFalsePositives, NoneOnSeededNoise) {
+  const MarkerDetector detector(all_families());
+  cv::RNG rng(20261214);
+  for (const cv::Size size : {cv::Size(640, 480), cv::Size(333, 257)}) {
+    for (const double sigma : {10.0, 40.0, 90.0}) {
+      for (const double blur : {0.0, 1.0, 2.5}) {
+        cv::Mat noise(size, CV_64FC1);
+        rng.fill(noise, cv::RNG::NORMAL, 128.0, sigma);
+        if (blur > 0) cv::GaussianBlur(noise, noise, cv::Size(), blur);
+        cv::Mat gray;
+        noise.convertTo(gray, CV_8UC1);
+        const std::vector<MarkerDetection> detections = detector.detect(view_of(gray));
+        EXPECT_TRUE(detections.empty())
+            << size << " sigma " << sigma << " blur " << blur << ": " << describe(detections);
+      }
+    }
+  }
+  // Salt and pepper: black and white pixels only, the sharpest edges noise can have.
+  cv::Mat binary(480, 640, CV_8UC1);
+  rng.fill(binary, cv::RNG::UNIFORM, 0, 2);
+  binary *= 255;
+  EXPECT_TRUE(detector.detect(view_of(binary)).empty());
+}
+
+TEST(MarkerDetectorFalsePositives, NoneOnNaturalPhotos) {
+  const std::filesystem::path folder = "/usr/share/doc/opencv-doc/examples/data";
+  if (!std::filesystem::is_directory(folder)) {
+    GTEST_SKIP() << folder << " is missing: install the opencv-doc package to run this test";
+  }
+  std::vector<std::filesystem::path> photos;
+  for (const auto& entry : std::filesystem::directory_iterator(folder)) {
+    const std::string name = entry.path().filename().string();
+    const std::string ext = entry.path().extension().string();
+    if (ext != ".jpg" && ext != ".png") continue;
+    // Chessboards (left*/right* calibration shots, chessboard.png, board.jpg) hold dark squares on
+    // light ones by design; they are checked by their own detector.
+    if (name.rfind("left", 0) == 0 || name.rfind("right", 0) == 0) continue;
+    if (name.find("chess") != std::string::npos || name.find("board") != std::string::npos) {
+      continue;
+    }
+    photos.push_back(entry.path());
+  }
+  std::sort(photos.begin(), photos.end());
+  ASSERT_GE(photos.size(), 10u);
+  const MarkerDetector detector(all_families());
+  for (const std::filesystem::path& path : photos) {
+    const cv::Mat gray = cv::imread(path.string(), cv::IMREAD_GRAYSCALE);
+    if (gray.empty()) continue;
+    const std::vector<MarkerDetection> detections = detector.detect(view_of(gray));
+    EXPECT_TRUE(detections.empty()) << path.filename() << ": " << describe(detections);
+  }
+}
+
+}  // namespace
+}  // namespace waymark

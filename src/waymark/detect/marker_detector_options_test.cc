@@ -1,0 +1,69 @@
+// Options are checked at construction with messages that name the field and the fix.
+#include <waymark/detect/marker_detector.h>
+
+#include <string>
+
+#include <gtest/gtest.h>
+#include <opencv2/core.hpp>
+
+#include <waymark/core/error.h>
+
+namespace waymark {
+namespace {
+
+// The message of the InvalidArgument that `options` raise, or "" when they are valid.
+std::string complaint(const MarkerDetectorOptions& options) {
+  try {
+    options.validate();
+  } catch (const InvalidArgument& e) {
+    return e.what();
+  }
+  return "";
+}
+
+TEST(MarkerDetectorOptions, DefaultsAreValid) { EXPECT_EQ(complaint({}), ""); }
+
+TEST(MarkerDetectorOptions, BadFieldsAreNamed) {
+  MarkerDetectorOptions o;
+  o.families.clear();
+  EXPECT_NE(complaint(o).find("families"), std::string::npos);
+  o = {};
+  o.families = {"apriltag_36h11", "apriltag_36h11"};
+  EXPECT_NE(complaint(o).find("twice"), std::string::npos);
+  o = {};
+  o.max_bit_errors = -2;
+  EXPECT_NE(complaint(o).find("max_bit_errors"), std::string::npos);
+  o = {};
+  o.decimation = 0;
+  EXPECT_NE(complaint(o).find("decimation"), std::string::npos);
+  o = {};
+  o.threads = 0;
+  EXPECT_NE(complaint(o).find("threads"), std::string::npos);
+  o = {};
+  o.min_contrast_grey = 0;
+  EXPECT_NE(complaint(o).find("min_contrast_grey"), std::string::npos);
+  o = {};
+  o.min_side_px = 2;
+  EXPECT_NE(complaint(o).find("min_side_px"), std::string::npos);
+  o = {};
+  o.max_border_error_fraction = 0.7;
+  EXPECT_NE(complaint(o).find("max_border_error_fraction"), std::string::npos);
+}
+
+TEST(MarkerDetectorOptions, UnknownFamilyRaisesInvalidArgument) {
+  MarkerDetectorOptions o;
+  o.families = {"apriltag_36h12"};
+  EXPECT_THROW(MarkerDetector{o}, InvalidArgument);
+}
+
+TEST(MarkerDetector, EmptyAndFlatImagesGiveNothing) {
+  const MarkerDetector detector;
+  EXPECT_TRUE(detector.detect(GrayImageView{}).empty());
+  const cv::Mat flat(240, 320, CV_8UC1, cv::Scalar(200));
+  EXPECT_TRUE(detector.detect(view_of(flat)).empty());
+  const cv::Mat tiny(3, 2, CV_8UC1, cv::Scalar(0));
+  EXPECT_TRUE(detector.detect(view_of(tiny)).empty());
+}
+
+}  // namespace
+}  // namespace waymark

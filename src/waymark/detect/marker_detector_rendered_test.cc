@@ -1,0 +1,164 @@
+// Rendered views (sim/marker_views.h, exact ground truth) under what users meet: each condition's
+// markers are found at a recall and corner accuracy bound, nothing else is reported, and no marker
+// is ever reported with a corner more than 1 px from the truth.
+#include <waymark/detect/marker_detector.h>
+
+#include <cmath>
+#include <string>
+
+#include <gtest/gtest.h>
+
+#include <waymark/sim/marker_views.h>
+
+namespace waymark {
+namespace {
+
+struct Score {
+  int markers = 0;
+  int found = 0;
+  int false_positives = 0;
+  int off_by_more_than_1px = 0;
+  double squared_error_sum = 0;
+  int corners = 0;
+
+  double recall() const { return markers ? static_cast<double>(found) / markers : 0; }
+  double rmse_px() const { return corners ? std::sqrt(squared_error_sum / corners) : 0; }
+};
+
+Score score_views(const MarkerViewSpec& spec, int views, std::uint64_t seed,
+                  const MarkerDetectorOptions& options = {}) {
+  MarkerDetectorOptions opts = options;
+  opts.families = spec.families;
+  const MarkerDetector detector(opts);
+  Score score;
+  for (int v = 0; v < views; ++v) {
+    const MarkerView view = random_marker_view(spec, seed + static_cast<std::uint64_t>(v));
+    const std::vector<MarkerDetection> detections = detector.detect(view_of(view.rendered.gray));
+    std::vector<bool> matched(detections.size(), false);
+    for (const MarkerTruth& truth : view.markers) {
+      ++score.markers;
+      for (std::size_t i = 0; i < detections.size(); ++i) {
+        const MarkerDetection& d = detections[i];
+        if (matched[i] || d.family != truth.family || d.id != truth.id) continue;
+        matched[i] = true;
+        ++score.found;
+        double worst = 0;
+        for (int k = 0; k < 4; ++k) {
+          const double e = (d.corners_px[k] - truth.corners_px[k]).norm();
+          worst = std::max(worst, e);
+          score.squared_error_sum += e * e;
+          ++score.corners;
+        }
+        if (worst > 1.0) ++score.off_by_more_than_1px;
+        break;
+      }
+    }
+    for (bool m : matched) score.false_positives += m ? 0 : 1;
+  }
+  return score;
+}
+
+void expect_score(const std::string& what, const Score& score, double min_recall,
+                  double max_rmse_px) {
+  SCOPED_TRACE(what);
+  EXPECT_GE(score.recall(), min_recall) << score.found << " of " << score.markers << " found";
+  EXPECT_LE(score.rmse_px(), max_rmse_px);
+  EXPECT_EQ(score.false_positives, 0);
+  EXPECT_EQ(score.off_by_more_than_1px, 0);
+}
+
+MarkerViewSpec four_markers() {
+  MarkerViewSpec spec;
+  spec.markers_per_image = 4;
+  return spec;
+}
+
+constexpr int kViews = 8;
+
+TEST(MarkerDetectorRendered, CleanMarkersHaveCornersWithinFourHundredthsOfAPixel) {
+  MarkerViewSpec spec = four_markers();
+  spec.min_side_px = 30;
+  spec.max_side_px = 60;
+  expect_score("clean 30-60 px", score_views(spec, kViews, 101), 1.0, 0.04);
+}
+
+TEST(MarkerDetectorRendered, StrongTilt) {
+  MarkerViewSpec spec = four_markers();
+  spec.min_tilt_deg = 60;
+  spec.max_tilt_deg = 75;
+  spec.min_side_px = 40;
+  spec.max_side_px = 100;
+  expect_score("tilt 60-75 deg", score_views(spec, kViews, 201), 0.9, 0.3);
+}
+
+TEST(MarkerDetectorRendered, SmallMarkers) {
+  MarkerViewSpec spec = four_markers();
+  spec.min_side_px = 10;
+  spec.max_side_px = 20;
+  expect_score("10-20 px", score_views(spec, kViews, 301), 0.85, 0.3);
+}
+
+TEST(MarkerDetectorRendered, NoiseBlurAndUnevenLight) {
+  MarkerViewSpec noise = four_markers();
+  noise.stressors.noise_sigma_grey = 10;
+  expect_score("noise sigma 10", score_views(noise, kViews, 401), 0.95, 0.15);
+  MarkerViewSpec blur = four_markers();
+  blur.stressors.gaussian_blur_sigma_px = 1.5;
+  expect_score("blur sigma 1.5 px", score_views(blur, kViews, 501), 0.95, 0.4);
+  MarkerViewSpec light = four_markers();
+  light.stressors.uneven_light = true;
+  expect_score("gradient, low contrast, hot spot", score_views(light, kViews, 601), 0.95, 0.15);
+}
+
+TEST(MarkerDetectorRendered, BorderOcclusionNeverGivesWrongCorners) {
+  MarkerViewSpec five = four_markers();
+  five.stressors.occluded_border_fraction = 0.05;
+  expect_score("5 % of the border covered", score_views(five, 2 * kViews, 701), 0.65, 0.1);
+  MarkerViewSpec ten = four_markers();
+  ten.stressors.occluded_border_fraction = 0.10;
+  expect_score("10 % of the border covered", score_views(ten, 2 * kViews, 801), 0.35, 0.15);
+}
+
+TEST(MarkerDetectorRendered, SeveralFamiliesInOnePass) {
+  MarkerViewSpec spec = four_markers();
+  spec.markers_per_image = 6;
+  spec.families = {"apriltag_36h11", "aruco_6x6_250", "apriltag_41h12"};
+  spec.min_side_px = 40;
+  spec.max_side_px = 70;
+  expect_score("36h11 + 6x6_250 + 41h12", score_views(spec, kViews, 901), 1.0, 0.05);
+}
+
+TEST(MarkerDetectorRendered, ThreadsGiveIdenticalResults) {
+  MarkerViewSpec spec = four_markers();
+  spec.markers_per_image = 8;
+  spec.min_side_px = 20;
+  spec.max_side_px = 40;
+  spec.conditions = MarkerViewSpec::Conditions::kVaried;
+  const MarkerView view = random_marker_view(spec, 1001);
+  MarkerDetectorOptions one;
+  MarkerDetectorOptions two;
+  two.threads = 2;
+  const std::vector<MarkerDetection> a = MarkerDetector(one).detect(view_of(view.rendered.gray));
+  const std::vector<MarkerDetection> b = MarkerDetector(two).detect(view_of(view.rendered.gray));
+  ASSERT_EQ(a.size(), b.size());
+  ASSERT_GE(a.size(), 6u);
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    EXPECT_EQ(a[i].id, b[i].id);
+    EXPECT_EQ(a[i].hamming, b[i].hamming);
+    EXPECT_EQ(a[i].margin, b[i].margin);
+    for (int k = 0; k < 4; ++k) EXPECT_EQ(a[i].corners_px[k], b[i].corners_px[k]);
+  }
+}
+
+TEST(MarkerDetectorRendered, DecimationKeepsCornerAccuracyOnLargeMarkers) {
+  MarkerViewSpec spec = four_markers();
+  spec.markers_per_image = 2;
+  spec.min_side_px = 60;
+  spec.max_side_px = 120;
+  MarkerDetectorOptions options;
+  options.decimation = 2;
+  expect_score("decimation 2, 60-120 px", score_views(spec, kViews, 1101, options), 1.0, 0.04);
+}
+
+}  // namespace
+}  // namespace waymark

@@ -1,0 +1,47 @@
+#pragma once
+// What the seeded view generators (checkerboard_views, marker_views) draw alike: the random
+// stream of a view, the "varied" conditions cameras meet, and the background, so every
+// synthetic set in tests and benchmarks varies in the same way.
+
+#include <cstdint>
+#include <random>
+#include <vector>
+
+#include <opencv2/core/mat.hpp>
+
+#include <waymark/sim/scene.h>
+
+namespace waymark::sim_internal {
+
+// The random stream of one view. Nearby seeds (seed + i) give independent streams.
+class Draw {
+ public:
+  explicit Draw(std::uint64_t seed);
+  double uniform(double lo, double hi) {
+    return std::uniform_real_distribution<double>(lo, hi)(rng_);
+  }
+  // lo..hi with equal weight per factor of range (near and far alike); lo == hi gives lo.
+  double log_uniform(double lo, double hi);
+  bool chance(double p) { return uniform(0, 1) < p; }
+  std::uint64_t bits() { return rng_(); }
+  // 0..n-1, n > 0.
+  int below(int n) { return static_cast<int>(bits() % static_cast<std::uint64_t>(n)); }
+
+ private:
+  std::mt19937_64 rng_;
+};
+
+// What cameras meet, drawn for a width_px x height_px image: random gain, offset, gradient,
+// sometimes low contrast (0.3-0.6) or a specular hot spot (40-160 grey levels), Gaussian or
+// motion blur, noise up to 6 grey levels, JPEG.
+void draw_varied_conditions(Draw& draw, int width_px, int height_px, Scene& scene);
+
+enum class BackgroundChoice { kPhoto, kTexture, kUniform };
+// A photo (30 %, when there are photos), procedural clutter (50 %) or uniform grey (20 %).
+BackgroundChoice draw_background_choice(Draw& draw, bool have_photos);
+// The background of that kind: one of `photos` (non-empty for kPhoto), clutter of a random seed
+// and mean grey 80-180, or a uniform grey of 60-200.
+void draw_background(Draw& draw, BackgroundChoice choice, const std::vector<cv::Mat>& photos,
+                     Background& background);
+
+}  // namespace waymark::sim_internal
