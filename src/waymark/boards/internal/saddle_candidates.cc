@@ -13,21 +13,21 @@ namespace {
 constexpr int kStep = 2;                // finite-difference spacing in pixels
 constexpr int kTestedPerCandidate = 2;  // response maxima ring-tested per candidate kept
 
-// 4 * R for row y (x in [kStep, width - kStep)). Float arithmetic: the loop vectorises with
-// the baseline x86-64 instruction set, which has no packed 32-bit integer multiply.
+// 4 * R for row y (x in [kStep, width - kStep)). Integer arithmetic, exact (|4R| < 2^21, so the
+// float it is stored as holds it exactly): the AVX2 clone multiplies 8 lanes at once and skips
+// the six conversions per pixel that float inputs need.
 WAYMARK_SIMD_CLONES void saddle_response_row(const GrayImageView& image, int y, float* out) {
   const std::uint8_t* up = image.row(y - kStep);
   const std::uint8_t* mid = image.row(y);
   const std::uint8_t* down = image.row(y + kStep);
   for (int x = kStep; x < image.width - kStep; ++x) {
-    const float centre2 = 2.0f * mid[x];
-    const float fxx = static_cast<float>(mid[x + kStep] + mid[x - kStep]) - centre2;
-    const float fyy = static_cast<float>(down[x] + up[x]) - centre2;
-    const float fxy2 = static_cast<float>(down[x + kStep] + up[x - kStep]) -
-                       static_cast<float>(down[x - kStep] + up[x + kStep]);
+    const int centre2 = 2 * mid[x];
+    const int fxx = mid[x + kStep] + mid[x - kStep] - centre2;
+    const int fyy = down[x] + up[x] - centre2;
+    const int fxy2 = down[x + kStep] + up[x - kStep] - down[x - kStep] - up[x + kStep];
     // fxy2 is twice the diagonal difference, which balances the axis-aligned and the 45-degree
     // X-junction: both give 4*contrast^2.
-    out[x] = fxy2 * fxy2 - 4.0f * fxx * fyy;
+    out[x] = static_cast<float>(fxy2 * fxy2 - 4 * fxx * fyy);
   }
 }
 
