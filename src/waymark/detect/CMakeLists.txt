@@ -5,6 +5,7 @@ waymark_add_module(detect
           internal/edge_refinement.cc
           internal/grid_check.cc
           internal/line_fit.cc
+          internal/noise.cc
           internal/quad_candidates.cc
           internal/quad_fit.cc
           internal/threshold.cc
@@ -16,4 +17,5 @@ if(WAYMARK_BUILD_TESTS)
   waymark_add_test(detect marker_detector_rendered_test.cc DEPENDS waymark_sim)
   waymark_add_test(detect marker_detector_rotation_test.cc DEPENDS waymark_sim)
   waymark_add_test(detect marker_detector_options_test.cc)
+  waymark_add_test(detect marker_detector_noise_test.cc DEPENDS waymark_sim)
 endif()

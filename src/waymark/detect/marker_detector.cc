@@ -13,6 +13,7 @@
 #include <waymark/detect/internal/cell_decoding.h>
 #include <waymark/detect/internal/edge_refinement.h>
 #include <waymark/detect/internal/grid_check.h>
+#include <waymark/detect/internal/noise.h>
 #include <waymark/detect/internal/quad_candidates.h>
 #include <waymark/markers/code_lookup.h>
 
@@ -214,6 +215,15 @@ std::vector<MarkerDetection> MarkerDetector::detect(const GrayImageView& image) 
   if (impl_->options.decimation > 1) {
     const int d = impl_->options.decimation;
     cv::resize(gray, searched, cv::Size(gray.cols / d, gray.rows / d), 0, 0, cv::INTER_AREA);
+  }
+  if (impl_->options.adapt_to_noise) {
+    const double sigma_px = internal::search_smoothing_sigma_px(
+        internal::estimate_noise_grey(searched), impl_->options.min_contrast_grey);
+    if (sigma_px > 0) {
+      cv::Mat smoothed;
+      cv::GaussianBlur(searched, smoothed, cv::Size(), sigma_px, sigma_px, cv::BORDER_REPLICATE);
+      searched = smoothed;
+    }
   }
   const std::vector<internal::QuadCandidate> candidates =
       internal::find_quad_candidates(searched, impl_->search);

@@ -43,6 +43,19 @@ struct MarkerDetectorOptions {
   // be: lower finds fainter markers (haze, contrast 0.2) at the cost of more candidates in flat,
   // noisy regions; higher skips more texture. Grey levels 1..255, default 20.
   int min_contrast_grey = 20;
+  // Noise adaptation. The searched image's sensor noise is estimated on every call (a robust
+  // statistic of a 3x3 second difference on a 1-in-16 pixel subsample, about 0.1 ms at
+  // 1280x720). Where it exceeds a fifth of min_contrast_grey (4 grey levels by default), noise
+  // alone would pass the threshold's contrast test almost everywhere and every speck would become
+  // a contour, so the searched image is Gaussian-smoothed with a sigma proportional to the noise
+  // (about 1.1 px at 10 grey levels, at most 3 px) before thresholding. Refinement and cell
+  // sampling still read the unsmoothed full-resolution image, so corner accuracy and the decoded
+  // cells are unchanged; only segmentation sees the smoothed copy. Images below the limit are
+  // searched exactly as without it. bench/markers, noise_10 (sigma 10, 1280x720): 143 ms -> 2.9
+  // ms per frame (clean buckets 4-5 ms), same detections and corner error. false = never smooth
+  // (the behaviour of earlier versions), e.g. for markers of a pixel or two per cell in noise,
+  // which smoothing can merge into their surroundings. Default true.
+  bool adapt_to_noise = true;
   // Smallest printed-square side searched, full-resolution pixels. Raise it to skip small clutter
   // (faster on textured scenes) when markers are known to be large. Default 8, at least 4.
   double min_side_px = 8;
@@ -101,7 +114,6 @@ class MarkerDetector {
 //   2           1.1 / 1.6 ms, 29/40  2.5 / 3.3 ms, 33/40  4.0 / 4.7 ms, 33/40
 //   3           0.9 / 1.5 ms, 26/40  3.0 / 3.7 ms, 26/40  4.0 / 4.7 ms, 31/40
 // Decimation loses the smallest markers first; corner accuracy is the same at every setting.
-// Sensor noise (sigma >= 10 grey levels) costs the most time at decimation 1, as every speck
-// becomes a contour (about 20 ms at 640x480): use 2 there.
+// Sensor noise is handled by adapt_to_noise (above).
 
 }  // namespace waymark
