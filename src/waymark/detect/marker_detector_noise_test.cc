@@ -15,6 +15,7 @@
 
 #include <waymark/detect/internal/noise.h>
 #include <waymark/detect/internal/threshold.h>
+#include <waymark/detect/rendered_markers_test.h>
 #include <waymark/sim/marker_views.h>
 
 namespace waymark {
@@ -84,46 +85,8 @@ TEST(MarkerDetectorNoise, SmoothingLeavesTheThresholdQuietOnPureNoise) {
   }
 }
 
-struct Score {
-  int markers = 0;
-  int found = 0;
-  int false_positives = 0;
-  int off_by_more_than_1px = 0;
-  double squared_error_sum = 0;
-  int corners = 0;
-};
-
-Score score_views(const MarkerViewSpec& spec, int views, std::uint64_t seed) {
-  MarkerDetectorOptions options;
-  options.families = spec.families;
-  const MarkerDetector detector(options);
-  Score score;
-  for (int v = 0; v < views; ++v) {
-    const MarkerView view = random_marker_view(spec, seed + static_cast<std::uint64_t>(v));
-    const std::vector<MarkerDetection> detections = detector.detect(view_of(view.rendered.gray));
-    std::vector<bool> matched(detections.size(), false);
-    for (const MarkerTruth& truth : view.markers) {
-      ++score.markers;
-      for (std::size_t i = 0; i < detections.size(); ++i) {
-        const MarkerDetection& d = detections[i];
-        if (matched[i] || d.family != truth.family || d.id != truth.id) continue;
-        matched[i] = true;
-        ++score.found;
-        double worst = 0;
-        for (int k = 0; k < 4; ++k) {
-          const double e = (d.corners_px[k] - truth.corners_px[k]).norm();
-          worst = std::max(worst, e);
-          score.squared_error_sum += e * e;
-          ++score.corners;
-        }
-        if (worst > 1.0) ++score.off_by_more_than_1px;
-        break;
-      }
-    }
-    for (bool m : matched) score.false_positives += m ? 0 : 1;
-  }
-  return score;
-}
+using test::Score;
+using test::score_views;
 
 void expect_found(double noise_sigma_grey, std::uint64_t seed, double min_recall,
                   double max_rmse_px) {
@@ -135,7 +98,7 @@ void expect_found(double noise_sigma_grey, std::uint64_t seed, double min_recall
   SCOPED_TRACE("noise sigma " + std::to_string(noise_sigma_grey));
   EXPECT_GE(score.found, min_recall * score.markers) << score.found << " of " << score.markers;
   ASSERT_GT(score.corners, 0);
-  EXPECT_LE(std::sqrt(score.squared_error_sum / score.corners), max_rmse_px);
+  EXPECT_LE(score.rmse_px(), max_rmse_px);
   EXPECT_EQ(score.false_positives, 0);
   EXPECT_EQ(score.off_by_more_than_1px, 0);
 }

@@ -8,55 +8,14 @@
 
 #include <gtest/gtest.h>
 
+#include <waymark/detect/rendered_markers_test.h>
 #include <waymark/sim/marker_views.h>
 
 namespace waymark {
 namespace {
 
-struct Score {
-  int markers = 0;
-  int found = 0;
-  int false_positives = 0;
-  int off_by_more_than_1px = 0;
-  double squared_error_sum = 0;
-  int corners = 0;
-
-  double recall() const { return markers ? static_cast<double>(found) / markers : 0; }
-  double rmse_px() const { return corners ? std::sqrt(squared_error_sum / corners) : 0; }
-};
-
-Score score_views(const MarkerViewSpec& spec, int views, std::uint64_t seed,
-                  const MarkerDetectorOptions& options = {}) {
-  MarkerDetectorOptions opts = options;
-  opts.families = spec.families;
-  const MarkerDetector detector(opts);
-  Score score;
-  for (int v = 0; v < views; ++v) {
-    const MarkerView view = random_marker_view(spec, seed + static_cast<std::uint64_t>(v));
-    const std::vector<MarkerDetection> detections = detector.detect(view_of(view.rendered.gray));
-    std::vector<bool> matched(detections.size(), false);
-    for (const MarkerTruth& truth : view.markers) {
-      ++score.markers;
-      for (std::size_t i = 0; i < detections.size(); ++i) {
-        const MarkerDetection& d = detections[i];
-        if (matched[i] || d.family != truth.family || d.id != truth.id) continue;
-        matched[i] = true;
-        ++score.found;
-        double worst = 0;
-        for (int k = 0; k < 4; ++k) {
-          const double e = (d.corners_px[k] - truth.corners_px[k]).norm();
-          worst = std::max(worst, e);
-          score.squared_error_sum += e * e;
-          ++score.corners;
-        }
-        if (worst > 1.0) ++score.off_by_more_than_1px;
-        break;
-      }
-    }
-    for (bool m : matched) score.false_positives += m ? 0 : 1;
-  }
-  return score;
-}
+using test::Score;
+using test::score_views;
 
 void expect_score(const std::string& what, const Score& score, double min_recall,
                   double max_rmse_px) {
