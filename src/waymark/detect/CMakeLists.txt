@@ -3,6 +3,7 @@ waymark_add_module(detect
           internal/cell_decoding.cc
           internal/cell_sampling.cc
           internal/edge_refinement.cc
+          internal/grey_levels.cc
           internal/grid_check.cc
           internal/line_fit.cc
           internal/noise.cc
@@ -18,4 +19,5 @@ if(WAYMARK_BUILD_TESTS)
   waymark_add_test(detect marker_detector_rotation_test.cc DEPENDS waymark_sim)
   waymark_add_test(detect marker_detector_options_test.cc)
   waymark_add_test(detect marker_detector_noise_test.cc DEPENDS waymark_sim)
+  waymark_add_test(detect marker_detector_shadow_test.cc DEPENDS waymark_sim)
 endif()

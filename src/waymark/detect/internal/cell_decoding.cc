@@ -1,9 +1,9 @@
 #include <waymark/detect/internal/cell_decoding.h>
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
-
-#include <Eigen/Cholesky>
+#include <vector>
 
 namespace waymark::internal {
 namespace {
@@ -13,31 +13,18 @@ constexpr double kUncertainFraction = 0.1;
 // So is a data cell whose samples spread over more than this fraction of the step.
 constexpr double kMaxSpreadFraction = 0.6;
 
-// grey = c0 + c1 x + c2 y over the cells given, or a constant when they are too few to fit a
-// plane (then c1 = c2 = 0). Returns false when no cell is given.
-bool fit_plane(const std::vector<Eigen::Vector3d>& samples, Eigen::Vector3d& plane) {
-  if (samples.empty()) return false;
-  if (samples.size() < 6) {
-    double sum = 0;
-    for (const Eigen::Vector3d& s : samples) sum += s.z();
-    plane = Eigen::Vector3d(sum / static_cast<double>(samples.size()), 0, 0);
-    return true;
-  }
-  Eigen::Matrix3d normal = Eigen::Matrix3d::Zero();
-  Eigen::Vector3d rhs = Eigen::Vector3d::Zero();
-  for (const Eigen::Vector3d& s : samples) {
-    const Eigen::Vector3d row(1, s.x(), s.y());
-    normal += row * row.transpose();
-    rhs += row * s.z();
-  }
-  const Eigen::LDLT<Eigen::Matrix3d> ldlt(normal);
-  if (ldlt.info() != Eigen::Success) return false;
-  plane = ldlt.solve(rhs);
-  return plane.allFinite();
-}
+// A shadow keeps at least this fraction of the light, and so of the contrast, on its side; a dark
+// occluder over the quiet zone keeps far less.
+constexpr double kMinShadowContrastFraction = 0.25;
 
-double eval(const Eigen::Vector3d& plane, double x, double y) {
-  return plane(0) + plane(1) * x + plane(2) * y;
+// Whether the contrast on the two sides of the levels' step is that of one print under two lights.
+bool shadow_like(const GreyLevels& levels, double centre, double min_contrast_grey) {
+  const double plane_contrast = (levels.white(0) + (levels.white(1) + levels.white(2)) * centre) -
+                                (levels.black(0) + (levels.black(1) + levels.black(2)) * centre);
+  const double stepped_contrast = plane_contrast + levels.white_step - levels.black_step;
+  const double low = std::min(plane_contrast, stepped_contrast);
+  const double high = std::max(plane_contrast, stepped_contrast);
+  return low >= min_contrast_grey && low >= kMinShadowContrastFraction * high;
 }
 
 }  // namespace
@@ -70,40 +57,75 @@ FamilyDecoder::FamilyDecoder(const MarkerFamily& family, int max_bit_errors)
   }
 }
 
-std::optional<DecodedCells> FamilyDecoder::decode(const CellGreys& greys,
-                                                  const DecodeLimits& limits) const {
-  const MarkerFamily& fam = family();
-  Eigen::Vector3d black;
-  Eigen::Vector3d white;
+std::optional<FamilyDecoder::FittedLevels> FamilyDecoder::fit_reference_levels(
+    const CellGreys& greys, const LightStep* step) const {
+  FittedLevels fitted;
+  fitted.levels.step = step ? std::optional<LightStep>(*step) : std::nullopt;
   std::vector<bool> use(references_.size(), true);
-  int disagreeing = 0;
+  std::vector<LevelSample> black_samples;
+  std::vector<LevelSample> white_samples;
   for (int pass = 0; pass < 2; ++pass) {
-    std::vector<Eigen::Vector3d> black_samples;
-    std::vector<Eigen::Vector3d> white_samples;
+    black_samples.clear();
+    white_samples.clear();
     for (std::size_t i = 0; i < references_.size(); ++i) {
       if (!use[i]) continue;
       const Reference& r = references_[i];
       (r.white ? white_samples : black_samples)
-          .emplace_back(r.x + 0.5, r.y + 0.5, greys.at(r.x, r.y));
+          .push_back(LevelSample{r.x + 0.5, r.y + 0.5, greys.at(r.x, r.y)});
     }
-    if (!fit_plane(black_samples, black) || !fit_plane(white_samples, white)) return std::nullopt;
-    disagreeing = 0;
+    if (!fit_level(black_samples, step, fitted.levels.black, fitted.levels.black_step) ||
+        !fit_level(white_samples, step, fitted.levels.white, fitted.levels.white_step)) {
+      return std::nullopt;
+    }
+    fitted.disagreeing = 0;
     for (std::size_t i = 0; i < references_.size(); ++i) {
       const Reference& r = references_[i];
-      const double cx = r.x + 0.5;
-      const double cy = r.y + 0.5;
-      const double threshold = 0.5 * (eval(black, cx, cy) + eval(white, cx, cy));
-      const bool looks_white = greys.at(r.x, r.y) > threshold;
+      const bool looks_white = greys.at(r.x, r.y) > fitted.levels.threshold(r.x + 0.5, r.y + 0.5);
       use[i] = looks_white == r.white;
-      if (!use[i]) ++disagreeing;
+      if (!use[i]) ++fitted.disagreeing;
     }
-    if (disagreeing == 0) break;
+    if (fitted.disagreeing == 0) break;
   }
-  if (disagreeing > limits.max_reference_error_fraction * static_cast<double>(references_.size())) {
+  return fitted;
+}
+
+std::optional<DecodedCells> FamilyDecoder::decode(const CellGreys& greys,
+                                                  const DecodeLimits& limits) const {
+  const MarkerFamily& fam = family();
+  const std::optional<FittedLevels> planes = fit_reference_levels(greys, nullptr);
+  if (!planes) return std::nullopt;
+  const std::optional<DecodedCells> decoded = read_cells(greys, *planes, limits);
+  // A shadow edge across the marker is a step in the light that planes only smear: cells near it
+  // read with a poor margin and the levels are off there (the grid check needs them right). It
+  // is looked for only once the planes read a code, which keeps its search off the clutter.
+  if (!decoded) return std::nullopt;
+  std::vector<LevelSample> whites;
+  for (const Reference& r : references_) {
+    if (r.white) whites.push_back(LevelSample{r.x + 0.5, r.y + 0.5, greys.at(r.x, r.y)});
+  }
+  const std::optional<LightStep> step = find_light_step(whites, limits.min_contrast_grey);
+  if (!step) return decoded;
+  const std::optional<FittedLevels> stepped = fit_reference_levels(greys, &*step);
+  if (!stepped || stepped->disagreeing > planes->disagreeing ||
+      !shadow_like(stepped->levels, 0.5 * fam.grid_cells(), limits.min_contrast_grey)) {
+    return decoded;
+  }
+  std::optional<DecodedCells> decoded_stepped = read_cells(greys, *stepped, limits);
+  return decoded_stepped ? decoded_stepped : decoded;
+}
+
+std::optional<DecodedCells> FamilyDecoder::read_cells(const CellGreys& greys,
+                                                      const FittedLevels& fitted,
+                                                      const DecodeLimits& limits) const {
+  const MarkerFamily& fam = family();
+  const GreyLevels& levels = fitted.levels;
+  if (fitted.disagreeing >
+      limits.max_reference_error_fraction * static_cast<double>(references_.size())) {
     return std::nullopt;
   }
   const double centre = 0.5 * fam.grid_cells();
-  if (eval(white, centre, centre) - eval(black, centre, centre) < limits.min_contrast_grey) {
+  if (levels.white_at(centre, centre) - levels.black_at(centre, centre) <
+      limits.min_contrast_grey) {
     return std::nullopt;
   }
 
@@ -112,8 +134,8 @@ std::optional<DecodedCells> FamilyDecoder::decode(const CellGreys& greys,
   const std::uint64_t code = fam.read_code([&](const MarkerCell& cell) {
     const double cx = cell.x + 0.5;
     const double cy = cell.y + 0.5;
-    const double b = eval(black, cx, cy);
-    const double w = eval(white, cx, cy);
+    const double b = levels.black_at(cx, cy);
+    const double w = levels.white_at(cx, cy);
     const double threshold = 0.5 * (b + w);
     const double grey = greys.at(cell.x, cell.y);
     margin = std::min(margin, std::abs(grey - threshold));
@@ -129,7 +151,7 @@ std::optional<DecodedCells> FamilyDecoder::decode(const CellGreys& greys,
   // apart with t errors and e erasures only while 2 t + e < d. Lettering, grids and other
   // marker-like clutter fall through here, as their "cells" straddle edges.
   if (2 * match->hamming + uncertain >= std::max(1, fam.min_hamming())) return std::nullopt;
-  return DecodedCells{*match, margin, GreyLevels{black, white}};
+  return DecodedCells{*match, margin, levels};
 }
 
 }  // namespace waymark::internal

@@ -8,6 +8,7 @@
 #include <Eigen/Core>
 
 #include <waymark/detect/internal/cell_sampling.h>
+#include <waymark/detect/internal/grey_levels.h>
 #include <waymark/markers/code_lookup.h>
 #include <waymark/markers/family.h>
 
@@ -19,16 +20,6 @@ struct DecodeLimits {
   double max_reference_error_fraction = 0.2;
   // Least white-minus-black difference of the fitted levels at the marker centre, grey levels.
   double min_contrast_grey = 10;
-};
-
-// Black and white levels over the grid: planes a + b x + c y in grid coordinates.
-struct GreyLevels {
-  Eigen::Vector3d black = Eigen::Vector3d::Zero();
-  Eigen::Vector3d white = Eigen::Vector3d::Zero();
-
-  double black_at(double x, double y) const { return black(0) + black(1) * x + black(2) * y; }
-  double white_at(double x, double y) const { return white(0) + white(1) * x + white(2) * y; }
-  double threshold(double x, double y) const { return 0.5 * (black_at(x, y) + white_at(x, y)); }
 };
 
 struct DecodedCells {
@@ -46,10 +37,15 @@ class FamilyDecoder {
   // reference cells or the contrast say it is no marker of this family or the code is too far
   // from every id.
   //
-  // The threshold is the middle of two planes (a + b x + c y) fitted to the black and to the white
-  // reference cells, so a light gradient across the marker does not flip cells; the fit is done
-  // again without the reference cells that disagree with it (an occluder), and those are what
-  // max_reference_error_fraction bounds.
+  // The threshold is the middle of the black and white levels (grey_levels.h) fitted to the black
+  // and to the white reference cells: planes, so a light gradient across the marker does not flip
+  // cells. The fit is done again without the reference cells that disagree with it (an
+  // occluder), and those are what max_reference_error_fraction bounds. When the planes read a
+  // code and the white reference cells show a shadow edge across the marker, the cells are read
+  // again with a step in the levels along it, and that reading (and its levels) is returned if
+  // it leaves no more reference cells of the wrong colour, the shadowed side keeps at least a
+  // quarter of the lit side's contrast (as a shadow does and a dark occluder over the quiet zone
+  // does not) and it reads a code too.
   std::optional<DecodedCells> decode(const CellGreys& greys, const DecodeLimits& limits) const;
 
  private:
@@ -58,6 +54,20 @@ class FamilyDecoder {
     int y = 0;
     bool white = false;
   };
+  struct FittedLevels {
+    GreyLevels levels;
+    int disagreeing = 0;  // reference cells of the wrong colour under the levels
+  };
+  // Levels fitted to the reference cells (with a step along `step` when given), then again
+  // without those that disagree with the first fit.
+  std::optional<FittedLevels> fit_reference_levels(const CellGreys& greys,
+                                                   const LightStep* step) const;
+
+  // The match read from the data cells against `fitted`'s threshold, or nullopt (too many
+  // reference cells of the wrong colour, too little contrast, no id close enough).
+  std::optional<DecodedCells> read_cells(const CellGreys& greys, const FittedLevels& fitted,
+                                         const DecodeLimits& limits) const;
+
   CodeLookup lookup_;
   std::vector<Reference> references_;
 };

@@ -45,6 +45,15 @@ bool cell_edges_agree(const cv::Mat& gray, const Homography& grid_to_image,
     const Eigen::Vector2d mid = Eigen::Vector2d(x + 0.5, y + 0.5) + 0.5 * normal;
     // Sampled from the dark cell toward the light one.
     const double to_light = expected_white(nx, ny) ? 1.0 : -1.0;
+    // A profile across a shadow edge (the levels' light step) is normalised with the levels of
+    // one side only; its edge position would be off.
+    if (levels.step) {
+      const Eigen::Vector2d a = mid - 0.5 * normal;
+      const Eigen::Vector2d b = mid + 0.5 * normal;
+      if (levels.step->beyond(a.x(), a.y()) != levels.step->beyond(b.x(), b.y())) {
+        return std::nullopt;
+      }
+    }
     const double black = levels.black_at(mid.x(), mid.y());
     const double white = levels.white_at(mid.x(), mid.y());
     if (white - black <= 0) return std::nullopt;
