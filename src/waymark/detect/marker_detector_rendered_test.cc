@@ -57,16 +57,27 @@ TEST(MarkerDetectorRendered, SmallMarkers) {
   expect_score("10-20 px", score_views(spec, kViews, 301), 0.85, 0.3);
 }
 
-TEST(MarkerDetectorRendered, NoiseBlurAndUnevenLight) {
+TEST(MarkerDetectorRendered, NoiseAndUnevenLight) {
+  // The area estimate of a sharp edge uses only the samples around the step once the side is
+  // known to half a pixel (0.06 px over the whole profile).
   MarkerViewSpec noise = four_markers();
   noise.stressors.noise_sigma_grey = 10;
-  expect_score("noise sigma 10", score_views(noise, kViews, 401), 0.95, 0.15);
-  MarkerViewSpec blur = four_markers();
-  blur.stressors.gaussian_blur_sigma_px = 1.5;
-  expect_score("blur sigma 1.5 px", score_views(blur, kViews, 501), 0.95, 0.4);
+  expect_score("noise sigma 10", score_views(noise, kViews, 401), 0.95, 0.05);
   MarkerViewSpec light = four_markers();
   light.stressors.uneven_light = true;
   expect_score("gradient, low contrast, hot spot", score_views(light, kViews, 601), 0.95, 0.15);
+}
+
+// A blurred border's profiles reach into the neighbouring cell edges, which bias an estimate
+// integrated over the whole profile (0.27 px under Gaussian blur, 0.26 px and a missed marker under
+// motion blur); the top of the gradient's peak is barely touched by them.
+TEST(MarkerDetectorRendered, BlurredMarkersKeepSubPixelCorners) {
+  MarkerViewSpec gaussian = four_markers();
+  gaussian.stressors.gaussian_blur_sigma_px = 1.5;
+  expect_score("Gaussian blur sigma 1.5 px", score_views(gaussian, kViews, 501), 1.0, 0.15);
+  MarkerViewSpec motion = four_markers();
+  motion.stressors.motion_blur_px = 5;
+  expect_score("motion blur 5 px", score_views(motion, kViews, 502), 1.0, 0.2);
 }
 
 TEST(MarkerDetectorRendered, BorderOcclusionNeverGivesWrongCorners) {

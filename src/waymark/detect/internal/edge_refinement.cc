@@ -1,7 +1,9 @@
 #include <waymark/detect/internal/edge_refinement.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
+#include <span>
 #include <vector>
 
 #include <waymark/core/bilinear.h>
@@ -14,6 +16,29 @@ namespace {
 constexpr double kMinProfileFraction = 0.3;
 // Least dark-to-light step of an edge profile, grey levels.
 constexpr double kMinStepGrey = 4;
+// Profiles across a side: one per this many px of its length, 4..kMaxProfiles.
+constexpr double kProfileSpacingPx = 1.5;
+constexpr int kMaxProfiles = 48;
+// A side whose edge width (its step over the steepest one-px difference across it) exceeds this
+// is blurred: about 1.1..1.6 px for a sharp edge seen through square pixels, 2.5 sigma for a
+// Gaussian blur of sigma px. Below it the area estimator is the more precise, above it the peak.
+constexpr double kBlurredEdgeWidthPx = 2.2;
+// The peak of a blurred edge's gradient: the part above this fraction of its typical height.
+constexpr double kPeakFraction = 0.6;
+// Sample spacing along a blurred side's profiles, px.
+constexpr double kBlurredSampleSpacingPx = 0.5;
+// The side is already known to this many px in the second pass.
+constexpr double kFinalPassOffsetPx = 0.5;
+// Half-width of the area window of a sharp edge in the second pass, px: it holds the whole step
+// of an edge within kFinalPassOffsetPx; samples further out would only add noise.
+constexpr int kSharpWindowPx = 2;
+// Sharp sides of small cells (a reach of 1 or 2 px): profiles sampled every kSmallCellSpacingPx
+// out to kSmallCellReachFraction of a cell (in whole steps), when that is at least
+// kSmallCellMinReachPx. Unit samples out to 1 px stop inside a sharp step seen through bilinear
+// lookup (which spreads it over +-1.5 px), and out to 2 px reach a 3 px cell's next edge.
+constexpr double kSmallCellSpacingPx = 0.5;
+constexpr double kSmallCellReachFraction = 0.6;
+constexpr double kSmallCellMinReachPx = 1.5;
 
 double median(std::vector<double> values) {
   const std::size_t mid = values.size() / 2;
@@ -21,18 +46,82 @@ double median(std::vector<double> values) {
   return values[mid];
 }
 
-// Profiles across a side of `length_px`: one per 1.5 px, 4..48.
-int profile_count(double length_px) { return std::clamp(static_cast<int>(length_px / 1.5), 4, 48); }
+int profile_count(double length_px) {
+  return std::clamp(static_cast<int>(length_px / kProfileSpacingPx), 4, kMaxProfiles);
+}
 
 struct Profile {
   Eigen::Vector2d base;       // the point on the current side
   std::vector<double> greys;  // from the dark end to the light end, one per px
 };
 
+// The edge's offset from the middle of `greys` (spaced `spacing` px, half-width `reach` px) from
+// the area under its normalised step: a step at offset e covers (reach - e) / spacing + 0.5 of the
+// samples. Unbiased for any symmetric blur and for the box filter of a sensor pixel, unlike a
+// gradient peak or a threshold crossing between pixels, as long as the samples hold the whole step.
+double area_offset(std::span<const double> greys, double reach, double spacing, double dark,
+                   double step) {
+  double area = 0;
+  for (double grey : greys) area += (grey - dark) / step;
+  return reach + 0.5 * spacing - spacing * area;
+}
+
+// The edge's offset from the middle of `greys` (spaced `spacing` px, half-width `reach` px): the
+// centroid of the part of the gradient's peak above `threshold` (grey per sample), the gradient
+// interpolated linearly between samples so the centroid moves smoothly with the edge. A blurred
+// edge's profile reaches into the neighbouring edges (the next cell inward, the quiet zone's far
+// edge outward), which bias any estimate that integrates the whole profile; the peak's top is the
+// part least touched by them, and is symmetric under any symmetric blur (Gaussian, motion,
+// defocus). The peak is searched within `limit` px of the middle; nullopt when its top is not
+// inside.
+std::optional<double> peak_offset(std::span<const double> greys, double spacing, double reach,
+                                  double limit, double threshold) {
+  const int m = static_cast<int>(greys.size()) - 1;
+  if (m < 3) return std::nullopt;
+  auto gradient = [&](int j) {
+    return greys[static_cast<std::size_t>(j) + 1] - greys[static_cast<std::size_t>(j)];
+  };
+  auto position = [&](int j) { return -reach + (j + 0.5) * spacing; };
+  int best = -1;
+  for (int j = 0; j < m; ++j) {
+    if (std::abs(position(j)) <= limit && (best < 0 || gradient(j) > gradient(best))) best = j;
+  }
+  if (best < 0) return std::nullopt;
+  const double top = gradient(best);
+  if (top <= 0) return std::nullopt;
+  // A noisy profile's own peak would set a noisy threshold; the side's typical one is steadier.
+  const double level = std::min(threshold, 0.95 * top);
+  int lo = best;
+  int hi = best;
+  while (lo > 0 && gradient(lo - 1) > level) --lo;
+  while (hi + 1 < m && gradient(hi + 1) > level) ++hi;
+  if (lo == 0 || hi == m - 1) return std::nullopt;
+  double mass = 0;
+  double moment = 0;
+  for (int j = lo - 1; j <= hi; ++j) {
+    double xa = position(j);
+    double xb = xa + spacing;
+    double ua = gradient(j) - level;
+    double ub = gradient(j + 1) - level;
+    if (ua < 0) {
+      xa += spacing * -ua / (ub - ua);
+      ua = 0;
+    } else if (ub < 0) {
+      xb = xa + spacing * ua / (ua - ub);
+      ub = 0;
+    }
+    mass += 0.5 * (ua + ub) * (xb - xa);
+    moment += (xb - xa) * (ua * (2 * xa + xb) + ub * (xa + 2 * xb)) / 6;
+  }
+  if (mass <= 0) return std::nullopt;
+  return moment / mass;
+}
+
 // The measured line of the side from a to b (clockwise quad, so the outward normal is (dy, -dx)).
 std::optional<Line2> measure_side(const cv::Mat& gray, const Eigen::Vector2d& a,
                                   const Eigen::Vector2d& b, bool dark_inside, int reach_px,
-                                  double max_offset_px) {
+                                  double cell_px, double max_offset_px, bool allow_peak,
+                                  bool& used_peak) {
   const GrayImageView image = view_of(gray);
   if (reach_px < 1) return std::nullopt;
   const Eigen::Vector2d along = b - a;
@@ -74,6 +163,62 @@ std::optional<Line2> measure_side(const cv::Mat& gray, const Eigen::Vector2d& a,
   const double side_step = median(light_ends) - median(dark_ends);
   if (side_step < kMinStepGrey) return std::nullopt;
   const int n = static_cast<int>(profiles.size());
+  std::vector<double> widths;
+  widths.reserve(profiles.size());
+  for (const Profile& profile : profiles) {
+    double steepest = 0;
+    for (std::size_t k = 0; k + 1 < profile.greys.size(); ++k) {
+      steepest = std::max(steepest, profile.greys[k + 1] - profile.greys[k]);
+    }
+    widths.push_back(steepest > 0 ? side_step / steepest : 2 * reach_px + 1.0);
+  }
+  const double width_px = median(widths);
+  const bool final_pass = max_offset_px <= kFinalPassOffsetPx;
+  // Three samples cannot show a peak's top: a side that short keeps the area estimate.
+  const bool blurred = allow_peak && reach_px >= 2 && width_px > kBlurredEdgeWidthPx;
+  used_peak = blurred;
+  const double limit_px = std::min<double>(reach_px, max_offset_px);
+  // Once the side is known to within kFinalPassOffsetPx, a sharp step lies within
+  // kSharpWindowPx of the base.
+  const int window_px = final_pass ? std::min(reach_px, kSharpWindowPx) : reach_px;
+  const int skip = reach_px - window_px;
+  // The window's dark and light ends per profile.
+  std::vector<double> window_darks;
+  std::vector<double> window_lights;
+  if (skip > 0) {
+    for (const Profile& profile : profiles) {
+      window_darks.push_back(profile.greys[static_cast<std::size_t>(skip)]);
+      window_lights.push_back(
+          profile.greys[profile.greys.size() - 1 - static_cast<std::size_t>(skip)]);
+    }
+  }
+  const int fine_half = static_cast<int>(std::lround(reach_px / kBlurredSampleSpacingPx));
+  std::vector<double> fine;
+  const double small_reach_px =
+      std::floor(kSmallCellReachFraction * cell_px / kSmallCellSpacingPx) * kSmallCellSpacingPx;
+  const bool small_cells = !blurred && reach_px <= 2 && small_reach_px >= kSmallCellMinReachPx;
+  // The small cells' profiles, and their dark and light ends (empty: partly outside the image).
+  std::vector<std::vector<double>> small_profiles;
+  std::vector<double> small_darks;
+  std::vector<double> small_lights;
+  if (small_cells) {
+    const int half = static_cast<int>(std::lround(small_reach_px / kSmallCellSpacingPx));
+    small_profiles.resize(profiles.size());
+    for (std::size_t i = 0; i < profiles.size(); ++i) {
+      std::vector<double>& greys = small_profiles[i];
+      for (int k = -half; k <= half; ++k) {
+        const Eigen::Vector2d p = profiles[i].base + (k * kSmallCellSpacingPx) * to_light;
+        const std::optional<double> grey = bilinear_or_none(image, p.x(), p.y());
+        if (!grey) {
+          greys.clear();
+          break;
+        }
+        greys.push_back(*grey);
+      }
+      small_darks.push_back(greys.empty() ? dark_ends[i] : greys.front());
+      small_lights.push_back(greys.empty() ? light_ends[i] : greys.back());
+    }
+  }
   std::vector<Eigen::Vector2d> points;
   points.reserve(profiles.size());
   for (int i = 0; i < n; ++i) {
@@ -86,13 +231,52 @@ std::optional<Line2> measure_side(const cv::Mat& gray, const Eigen::Vector2d& a,
     if (step < std::max(kMinStepGrey, 0.5 * side_step)) continue;
     // A profile whose own ends do not show the local step crosses an occluder or a smudge.
     if (profile.greys.back() - profile.greys.front() < 0.5 * step) continue;
-    double area = 0;
-    for (double grey : profile.greys) area += (grey - dark) / step;
-    // A step at offset e from the base covers reach - e + 0.5 of the unit-spaced samples.
-    const double offset = reach_px + 0.5 - area;
+    std::optional<double> peak;
+    if (blurred) {
+      fine.clear();
+      for (int k = -fine_half; k <= fine_half; ++k) {
+        const Eigen::Vector2d p = profile.base + (k * kBlurredSampleSpacingPx) * to_light;
+        const std::optional<double> grey = bilinear_or_none(image, p.x(), p.y());
+        if (!grey) break;
+        fine.push_back(*grey);
+      }
+      if (static_cast<int>(fine.size()) == 2 * fine_half + 1) {
+        // The side's typical peak height, scaled to this profile's step and sample spacing.
+        const double threshold = kPeakFraction * kBlurredSampleSpacingPx * step / width_px;
+        peak = peak_offset(fine, kBlurredSampleSpacingPx, reach_px, limit_px, threshold);
+      }
+    }
+    double offset = 0;
+    if (small_cells) {
+      const std::vector<double>& greys = small_profiles[static_cast<std::size_t>(i)];
+      if (greys.empty()) continue;
+      const double small_dark = median({small_darks.begin() + lo, small_darks.begin() + hi});
+      const double small_light = median({small_lights.begin() + lo, small_lights.begin() + hi});
+      if (small_light - small_dark < kMinStepGrey) continue;
+      offset = area_offset(greys, small_reach_px, kSmallCellSpacingPx, small_dark,
+                           small_light - small_dark);
+    } else if (peak) {
+      offset = *peak;
+    } else if (blurred) {
+      // A blur wider than the profile (strong motion across a small marker) shows no peak top
+      // inside it; the area estimate is the better one left.
+      offset = area_offset(profile.greys, reach_px, 1, dark, step);
+    } else {
+      double window_dark = dark;
+      double window_light = light;
+      if (skip > 0) {
+        window_dark = median({window_darks.begin() + lo, window_darks.begin() + hi});
+        window_light = median({window_lights.begin() + lo, window_lights.begin() + hi});
+        if (window_light - window_dark < kMinStepGrey) continue;
+      }
+      offset = area_offset(
+          std::span<const double>(profile.greys)
+              .subspan(static_cast<std::size_t>(skip), static_cast<std::size_t>(2 * window_px + 1)),
+          window_px, 1, window_dark, window_light - window_dark);
+    }
     // The edge of an occluder within the border cell lies off the side's line; the quad is
     // already known to about max_offset_px.
-    if (std::abs(offset) > std::min<double>(reach_px, max_offset_px)) continue;
+    if (std::abs(offset) > limit_px) continue;
     points.push_back(profile.base + offset * to_light);
   }
   if (static_cast<int>(points.size()) < min_profiles) return std::nullopt;
@@ -126,9 +310,16 @@ std::optional<Quad> refine_once(const cv::Mat& gray, const Quad& quad, bool dark
     const Line2 side = Line2::through(a, b);
     const double depth_px = 0.5 * (std::abs(side.signed_distance(quad[(k + 2) % 4])) +
                                    std::abs(side.signed_distance(quad[(k + 3) % 4])));
-    const int reach_px = std::min(5, static_cast<int>(0.75 * depth_px / border_cells));
-    const std::optional<Line2> line =
-        measure_side(gray, a, b, dark_inside, std::max(1, reach_px), max_offset_px);
+    const double cell_px = depth_px / border_cells;
+    const int reach_px = std::min(5, static_cast<int>(0.75 * cell_px));
+    const int reach = std::max(1, reach_px);
+    bool used_peak = false;
+    std::optional<Line2> line =
+        measure_side(gray, a, b, dark_inside, reach, cell_px, max_offset_px, true, used_peak);
+    // A blurred side too faint or too thin for the peak estimate may still give the area one.
+    if (!line && used_peak) {
+      line = measure_side(gray, a, b, dark_inside, reach, cell_px, max_offset_px, false, used_peak);
+    }
     if (!line) return std::nullopt;
     lines[static_cast<std::size_t>(k)] = *line;
   }
@@ -146,7 +337,9 @@ std::optional<Quad> refine_once(const cv::Mat& gray, const Quad& quad, bool dark
 std::optional<Quad> refine_quad(const cv::Mat& gray, const Quad& quad, bool dark_inside,
                                 int border_cells, double max_shift_px) {
   std::optional<Quad> refined = refine_once(gray, quad, dark_inside, border_cells, max_shift_px);
-  if (refined) refined = refine_once(gray, *refined, dark_inside, border_cells, 0.5);
+  if (refined) {
+    refined = refine_once(gray, *refined, dark_inside, border_cells, kFinalPassOffsetPx);
+  }
   if (!refined) return std::nullopt;
   for (int k = 0; k < 4; ++k) {
     if (((*refined)[k] - quad[k]).norm() > max_shift_px) return std::nullopt;
