@@ -46,13 +46,33 @@ double median(std::vector<double> values) {
   return values[mid];
 }
 
+// Levels are taken over a window of this many neighbouring profiles.
+constexpr int kLevelWindow = 5;
+
+// The median of values[lo, hi), at most kLevelWindow of them: an insertion sort on the stack (it
+// runs several times per profile, where allocating or nth_element would cost more than the rest).
+double window_median(const std::vector<double>& values, int lo, int hi) {
+  std::array<double, kLevelWindow> window;
+  int count = 0;
+  for (int i = lo; i < hi; ++i) {
+    const double v = values[static_cast<std::size_t>(i)];
+    int k = count++;
+    for (; k > 0 && window[static_cast<std::size_t>(k - 1)] > v; --k) {
+      window[static_cast<std::size_t>(k)] = window[static_cast<std::size_t>(k - 1)];
+    }
+    window[static_cast<std::size_t>(k)] = v;
+  }
+  return window[static_cast<std::size_t>(count / 2)];
+}
+
 int profile_count(double length_px) {
   return std::clamp(static_cast<int>(length_px / kProfileSpacingPx), 4, kMaxProfiles);
 }
 
 struct Profile {
-  Eigen::Vector2d base;       // the point on the current side
-  std::vector<double> greys;  // from the dark end to the light end, one per px
+  Eigen::Vector2d base;   // the point on the current side
+  std::size_t first = 0;  // of its greys in the side's buffer, from the dark end to the light end,
+                          // one per px
 };
 
 // The edge's offset from the middle of `greys` (spaced `spacing` px, half-width `reach` px) from
@@ -132,6 +152,13 @@ std::optional<Line2> measure_side(const cv::Mat& gray, const Eigen::Vector2d& a,
   const Eigen::Vector2d to_light = dark_inside ? outward : Eigen::Vector2d(-outward);
   const int count = profile_count(length);
 
+  // Every profile's greys in one buffer (a side has up to kMaxProfiles of them).
+  const std::size_t samples = static_cast<std::size_t>(2 * reach_px + 1);
+  std::vector<double> grey_buffer;
+  grey_buffer.reserve(samples * static_cast<std::size_t>(count));
+  auto greys_of = [&](const Profile& profile) {
+    return std::span<const double>(grey_buffer).subspan(profile.first, samples);
+  };
   std::vector<Profile> profiles;
   profiles.reserve(static_cast<std::size_t>(count));
   std::vector<double> dark_ends;
@@ -140,6 +167,7 @@ std::optional<Line2> measure_side(const cv::Mat& gray, const Eigen::Vector2d& a,
     const double t = 0.1 + 0.8 * (i + 0.5) / count;
     Profile profile;
     profile.base = a + t * along;
+    profile.first = grey_buffer.size();
     bool inside = true;
     for (int k = -reach_px; k <= reach_px && inside; ++k) {
       const Eigen::Vector2d p = profile.base + k * to_light;
@@ -147,12 +175,15 @@ std::optional<Line2> measure_side(const cv::Mat& gray, const Eigen::Vector2d& a,
       if (!grey)
         inside = false;
       else
-        profile.greys.push_back(*grey);
+        grey_buffer.push_back(*grey);
     }
-    if (!inside) continue;
-    dark_ends.push_back(profile.greys.front());
-    light_ends.push_back(profile.greys.back());
-    profiles.push_back(std::move(profile));
+    if (!inside) {
+      grey_buffer.resize(profile.first);
+      continue;
+    }
+    dark_ends.push_back(greys_of(profile).front());
+    light_ends.push_back(greys_of(profile).back());
+    profiles.push_back(profile);
   }
   const int min_profiles = std::max(3, static_cast<int>(kMinProfileFraction * count));
   if (static_cast<int>(profiles.size()) < min_profiles) return std::nullopt;
@@ -166,9 +197,10 @@ std::optional<Line2> measure_side(const cv::Mat& gray, const Eigen::Vector2d& a,
   std::vector<double> widths;
   widths.reserve(profiles.size());
   for (const Profile& profile : profiles) {
+    const std::span<const double> greys = greys_of(profile);
     double steepest = 0;
-    for (std::size_t k = 0; k + 1 < profile.greys.size(); ++k) {
-      steepest = std::max(steepest, profile.greys[k + 1] - profile.greys[k]);
+    for (std::size_t k = 0; k + 1 < greys.size(); ++k) {
+      steepest = std::max(steepest, greys[k + 1] - greys[k]);
     }
     widths.push_back(steepest > 0 ? side_step / steepest : 2 * reach_px + 1.0);
   }
@@ -187,9 +219,9 @@ std::optional<Line2> measure_side(const cv::Mat& gray, const Eigen::Vector2d& a,
   std::vector<double> window_lights;
   if (skip > 0) {
     for (const Profile& profile : profiles) {
-      window_darks.push_back(profile.greys[static_cast<std::size_t>(skip)]);
-      window_lights.push_back(
-          profile.greys[profile.greys.size() - 1 - static_cast<std::size_t>(skip)]);
+      const std::span<const double> greys = greys_of(profile);
+      window_darks.push_back(greys[static_cast<std::size_t>(skip)]);
+      window_lights.push_back(greys[greys.size() - 1 - static_cast<std::size_t>(skip)]);
     }
   }
   const int fine_half = static_cast<int>(std::lround(reach_px / kBlurredSampleSpacingPx));
@@ -223,14 +255,15 @@ std::optional<Line2> measure_side(const cv::Mat& gray, const Eigen::Vector2d& a,
   points.reserve(profiles.size());
   for (int i = 0; i < n; ++i) {
     const Profile& profile = profiles[static_cast<std::size_t>(i)];
-    const int lo = std::max(0, std::min(i - 2, n - 5));
-    const int hi = std::min(n, lo + 5);
-    const double dark = median({dark_ends.begin() + lo, dark_ends.begin() + hi});
-    const double light = median({light_ends.begin() + lo, light_ends.begin() + hi});
+    const std::span<const double> greys = greys_of(profile);
+    const int lo = std::max(0, std::min(i - kLevelWindow / 2, n - kLevelWindow));
+    const int hi = std::min(n, lo + kLevelWindow);
+    const double dark = window_median(dark_ends, lo, hi);
+    const double light = window_median(light_ends, lo, hi);
     const double step = light - dark;
     if (step < std::max(kMinStepGrey, 0.5 * side_step)) continue;
     // A profile whose own ends do not show the local step crosses an occluder or a smudge.
-    if (profile.greys.back() - profile.greys.front() < 0.5 * step) continue;
+    if (greys.back() - greys.front() < 0.5 * step) continue;
     std::optional<double> peak;
     if (blurred) {
       fine.clear();
@@ -248,31 +281,30 @@ std::optional<Line2> measure_side(const cv::Mat& gray, const Eigen::Vector2d& a,
     }
     double offset = 0;
     if (small_cells) {
-      const std::vector<double>& greys = small_profiles[static_cast<std::size_t>(i)];
-      if (greys.empty()) continue;
-      const double small_dark = median({small_darks.begin() + lo, small_darks.begin() + hi});
-      const double small_light = median({small_lights.begin() + lo, small_lights.begin() + hi});
+      const std::vector<double>& small = small_profiles[static_cast<std::size_t>(i)];
+      if (small.empty()) continue;
+      const double small_dark = window_median(small_darks, lo, hi);
+      const double small_light = window_median(small_lights, lo, hi);
       if (small_light - small_dark < kMinStepGrey) continue;
-      offset = area_offset(greys, small_reach_px, kSmallCellSpacingPx, small_dark,
+      offset = area_offset(small, small_reach_px, kSmallCellSpacingPx, small_dark,
                            small_light - small_dark);
     } else if (peak) {
       offset = *peak;
     } else if (blurred) {
       // A blur wider than the profile (strong motion across a small marker) shows no peak top
       // inside it; the area estimate is the better one left.
-      offset = area_offset(profile.greys, reach_px, 1, dark, step);
+      offset = area_offset(greys, reach_px, 1, dark, step);
     } else {
       double window_dark = dark;
       double window_light = light;
       if (skip > 0) {
-        window_dark = median({window_darks.begin() + lo, window_darks.begin() + hi});
-        window_light = median({window_lights.begin() + lo, window_lights.begin() + hi});
+        window_dark = window_median(window_darks, lo, hi);
+        window_light = window_median(window_lights, lo, hi);
         if (window_light - window_dark < kMinStepGrey) continue;
       }
-      offset = area_offset(
-          std::span<const double>(profile.greys)
-              .subspan(static_cast<std::size_t>(skip), static_cast<std::size_t>(2 * window_px + 1)),
-          window_px, 1, window_dark, window_light - window_dark);
+      offset = area_offset(greys.subspan(static_cast<std::size_t>(skip),
+                                         static_cast<std::size_t>(2 * window_px + 1)),
+                           window_px, 1, window_dark, window_light - window_dark);
     }
     // The edge of an occluder within the border cell lies off the side's line; the quad is
     // already known to about max_offset_px.
