@@ -17,10 +17,12 @@ constexpr double kStepCells = 0.1;
 // Fewer measured cells than this in a quarter of the grid tell nothing there.
 constexpr int kMinCells = 2;
 
+// The median; of an even count the mean of the middle two (with two cells in a quarter, the larger
+// alone would reject a grid for one noisy edge).
 double median(std::vector<double> values) {
+  std::sort(values.begin(), values.end());
   const std::size_t mid = values.size() / 2;
-  std::nth_element(values.begin(), values.begin() + static_cast<std::ptrdiff_t>(mid), values.end());
-  return values[mid];
+  return values.size() % 2 == 1 ? values[mid] : 0.5 * (values[mid - 1] + values[mid]);
 }
 
 }  // namespace
