@@ -105,14 +105,16 @@ class MarkerDetector {
   std::unique_ptr<Impl> impl_;
 };
 
-// Measured speed and recall per decimation (single thread, Release, g++ 12, on a shared 2-core
-// machine under load, so the fastest of 30 runs is given beside the median): sim/marker_views.h,
-// kVaried conditions on textured backgrounds, 4 apriltag_36h11 markers of 10..120 px per frame,
-// 10 frames per size; "found" counts markers over the 10 frames.
-//   decimation  640x480              1280x720             1920x1080
-//   1           2.2 / 4.7 ms, 35/40  5.2 / 6.8 ms, 40/40  8.0 / 11.0 ms, 40/40
-//   2           1.1 / 1.6 ms, 29/40  2.5 / 3.3 ms, 33/40  4.0 / 4.7 ms, 33/40
-//   3           0.9 / 1.5 ms, 26/40  3.0 / 3.7 ms, 26/40  4.0 / 4.7 ms, 31/40
+// Measured speed and recall per decimation, from bench/markers (full run, seed 20261214, single
+// thread, Release, an idle 2-core machine): 4 apriltag_36h11 markers per frame on cluttered and
+// natural backgrounds, 10 frames per size bucket (printed-square side 10..300 px); detected
+// markers and median time per frame over the buckets.
+//   decimation  640x480               1280x720              1920x1080
+//   1           91-100 %, 1.7-3.0 ms  90-100 %, 2.4-5.1 ms  94-100 %, 5.6-6.8 ms
+//   2           1.0-1.5 ms            1.1-2.5 ms            3.2-4.1 ms
+//   4           0.5-0.7 ms            0.7-1.4 ms            2.2-3.0 ms
+// Decimation 2 finds every marker from about 20 px (10-14 px: 9-22 %, 14-20 px: 65-78 %),
+// decimation 4 from about 60 px (30-60 px: 70-82 %, 20-30 px: 17-32 %).
 // Decimation loses the smallest markers first; corner accuracy is the same at every setting.
 // Sensor noise is handled by adapt_to_noise (above).
 
