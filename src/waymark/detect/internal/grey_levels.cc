@@ -79,6 +79,12 @@ std::optional<LightStep> find_light_step(std::span<const LevelSample> whites,
 
   // Best split into two constant groups: per direction, cells sorted along it and every split
   // scored from prefix sums.
+  double total = 0;
+  double total_squares = 0;
+  for (const LevelSample& s : whites) {
+    total += s.grey;
+    total_squares += s.grey * s.grey;
+  }
   std::vector<int> order(static_cast<std::size_t>(n));
   std::vector<double> along(static_cast<std::size_t>(n));
   double best_residuals = plane_residuals;
@@ -94,12 +100,6 @@ std::optional<LightStep> find_light_step(std::span<const LevelSample> whites,
     std::sort(order.begin(), order.end(), [&](int a, int b) {
       return along[static_cast<std::size_t>(a)] < along[static_cast<std::size_t>(b)];
     });
-    double total = 0;
-    double total_squares = 0;
-    for (const LevelSample& s : whites) {
-      total += s.grey;
-      total_squares += s.grey * s.grey;
-    }
     double sum = 0;
     double squares = 0;
     for (int k = 1; k < n; ++k) {
