@@ -1,5 +1,6 @@
 waymark_add_module(detect
   SOURCES marker_detector.cc
+          internal/blob_segmentation.cc
           internal/cell_decoding.cc
           internal/cell_sampling.cc
           internal/edge_refinement.cc
@@ -13,6 +14,7 @@ waymark_add_module(detect
   DEPENDS waymark_core waymark_markers opencv_imgproc)
 
 if(WAYMARK_BUILD_TESTS)
+  waymark_add_test(detect internal/blob_segmentation_test.cc)
   waymark_add_test(detect marker_detector_ids_test.cc)
   waymark_add_test(detect marker_detector_false_positive_test.cc DEPENDS opencv_imgcodecs)
   waymark_add_test(detect marker_detector_rendered_test.cc DEPENDS waymark_sim)

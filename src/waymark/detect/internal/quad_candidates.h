@@ -26,8 +26,10 @@ struct QuadSearch {
   bool want_light_inside = false;  // look for boundaries of light holes in dark blobs
 };
 
-// The quads of `gray` (the searched, possibly decimated, image), in a deterministic order.
-// Blobs are rejected early and cheaply by size and convexity before any line fitting.
+// The quads of `gray` (the searched, possibly decimated, image), in a deterministic order (that of
+// cv::findContours(RETR_CCOMP), which this once used). The dark mask is labelled into blobs
+// (blob_segmentation.h); most are rejected from their box, row spans and extreme points alone,
+// the rest by size and convexity of their traced boundary, before any line fitting.
 std::vector<QuadCandidate> find_quad_candidates(const cv::Mat& gray, const QuadSearch& search);
 
 }  // namespace waymark::internal

@@ -27,9 +27,8 @@ double cross(const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
 // Indices (into the contour) of the four hull vertices spanning the largest quad, in contour
 // order.
 std::optional<std::array<int, 4>> largest_inscribed_quad(std::span<const cv::Point> contour,
+                                                         std::span<const int> hull,
                                                          double min_side_px) {
-  std::vector<int> hull;
-  cv::convexHull(std::vector<cv::Point>(contour.begin(), contour.end()), hull, false, false);
   if (hull.size() < 4) return std::nullopt;
   // A ragged or rounded boundary has many hull vertices; simplifying the hull keeps the corners.
   std::vector<cv::Point> hull_points;
@@ -127,8 +126,10 @@ double signed_area2(const Quad& quad) {
   return sum;
 }
 
-std::optional<Quad> fit_quad(std::span<const cv::Point> contour, double min_side_px) {
-  const std::optional<std::array<int, 4>> corners = largest_inscribed_quad(contour, min_side_px);
+std::optional<Quad> fit_quad(std::span<const cv::Point> contour, std::span<const int> hull,
+                             double min_side_px) {
+  const std::optional<std::array<int, 4>> corners =
+      largest_inscribed_quad(contour, hull, min_side_px);
   if (!corners) return std::nullopt;
   const int n = static_cast<int>(contour.size());
   std::array<Line2, 4> lines;

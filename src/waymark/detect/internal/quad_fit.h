@@ -14,14 +14,17 @@ namespace waymark::internal {
 
 using Quad = std::array<Eigen::Vector2d, 4>;
 
-// The quad of a closed boundary (a contour of boundary pixel centres, in order). The boundary is
-// cut into four runs at the corners of the largest quadrilateral inscribed in its convex hull;
-// each run's line is found robustly (the candidate line through two of the run's points with the
-// most points within ~1 px wins, then a least-squares refit on those), which ignores the part of a
-// side bitten by an occluder or bulged by a dark blob touching it; neighbouring lines are
-// intersected. The corners come clockwise on screen (y down), starting anywhere. nullopt when the
-// shape is no convex quad with sides of at least `min_side_px`.
-std::optional<Quad> fit_quad(std::span<const cv::Point> contour, double min_side_px);
+// The quad of a closed boundary (a contour of boundary pixel centres, in order) whose convex hull
+// is `hull`: indices into `contour`, as cv::convexHull(contour, hull, false, false) gives them
+// (the caller has them already from its solidity test). The boundary is cut into four runs at the
+// corners of the largest quadrilateral inscribed in that hull; each run's line is found robustly
+// (the candidate line through two of the run's points with the most points within ~1 px wins,
+// then a least-squares refit on those), which ignores the part of a side bitten by an occluder or
+// bulged by a dark blob touching it; neighbouring lines are intersected. The corners come clockwise
+// on screen (y down), starting anywhere. nullopt when the shape is no convex quad with sides of at
+// least `min_side_px`.
+std::optional<Quad> fit_quad(std::span<const cv::Point> contour, std::span<const int> hull,
+                             double min_side_px);
 
 // Twice the signed area (positive = clockwise on screen, image y pointing down).
 double signed_area2(const Quad& quad);
