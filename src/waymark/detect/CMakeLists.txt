@@ -8,6 +8,7 @@ waymark_add_module(detect
           internal/grid_check.cc
           internal/line_fit.cc
           internal/noise.cc
+          internal/pattern_refinement.cc
           internal/quad_candidates.cc
           internal/quad_fit.cc
           internal/threshold.cc
@@ -22,4 +23,5 @@ if(WAYMARK_BUILD_TESTS)
   waymark_add_test(detect marker_detector_options_test.cc)
   waymark_add_test(detect marker_detector_noise_test.cc DEPENDS waymark_sim)
   waymark_add_test(detect marker_detector_shadow_test.cc DEPENDS waymark_sim)
+  waymark_add_test(detect pattern_refinement_test.cc DEPENDS waymark_sim)
 endif()

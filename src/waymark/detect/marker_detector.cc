@@ -14,6 +14,7 @@
 #include <waymark/detect/internal/edge_refinement.h>
 #include <waymark/detect/internal/grid_check.h>
 #include <waymark/detect/internal/noise.h>
+#include <waymark/detect/internal/pattern_refinement.h>
 #include <waymark/detect/internal/quad_candidates.h>
 #include <waymark/markers/code_lookup.h>
 
@@ -21,6 +22,15 @@ namespace waymark {
 namespace {
 
 using internal::Quad;
+
+// Decoded markers whose printed square is smaller than this (px) get their grid fitted to the
+// whole pattern (pattern_refinement.h). Above it the border's sides are long and their profiles
+// wide enough alone (bench/markers 20-30 px: 0.025 px), and the fit's cost grows with the area.
+constexpr double kPatternFitMaxSidePx = 20;
+// The pattern fit may move a corner by at most this fraction of a cell from the edge-refined one:
+// on 10-14 px markers the border's sides alone are sometimes off by 0.4-0.8 px (half a cell), which
+// the fit corrects; a whole cell is where a grid shifted by one cell could match.
+constexpr double kPatternFitMaxShiftCells = 0.6;
 
 // Families that are sampled alike: same grid, same border square, same polarity.
 struct Layout {
@@ -181,10 +191,16 @@ std::optional<Found> MarkerDetector::Impl::read_quad(const cv::Mat& gray,
                                       decoded->levels)) {
         continue;
       }
+      Homography fitted = *grid_to_image;
+      if (options.refine_corners && options.refine_small_from_pattern &&
+          mean_side(corners) * layout.cells / layout.border_side < kPatternFitMaxSidePx) {
+        const std::optional<internal::PatternFit> fit = internal::refine_pattern(
+            gray, *grid_to_image, family, sampled_code, kPatternFitMaxShiftCells);
+        if (fit) fitted = fit->grid_to_image;
+      }
       const double g = layout.cells;
-      const Quad printed = {
-          grid_to_image->map(Eigen::Vector2d(0, 0)), grid_to_image->map(Eigen::Vector2d(g, 0)),
-          grid_to_image->map(Eigen::Vector2d(g, g)), grid_to_image->map(Eigen::Vector2d(0, g))};
+      const Quad printed = {fitted.map(Eigen::Vector2d(0, 0)), fitted.map(Eigen::Vector2d(g, 0)),
+                            fitted.map(Eigen::Vector2d(g, g)), fitted.map(Eigen::Vector2d(0, g))};
       Found found;
       found.family_index = index;
       found.detection.family = &decoders[index].family();

@@ -69,6 +69,19 @@ struct MarkerDetectorOptions {
   // at the segmentation's accuracy (about half a searched pixel): only for a quick look.
   // Default true.
   bool refine_corners = true;
+  // Small markers' corners from their whole pattern (with refine_corners): a marker whose printed
+  // square is under 20 px, once decoded, has its grid fitted to the image by least squares over
+  // every cell edge it shows (the known cells blurred by a fitted Gaussian, light and dark levels
+  // as planes), where the border's four sides alone give few samples pulled by the neighbouring
+  // cell edges. The fit is kept only when it converges, lowers the residual, explains the pixels
+  // and moves no corner by more than 0.6 cell; otherwise the border's corners stay.
+  // bench/markers (seed 20261214, 640x480 / 1280x720 / 1920x1080): corner RMSE at 10-14 px
+  // 0.18 / 0.18 / 0.21 -> 0.017 / 0.015 / 0.016 px, at 14-20 px 0.094 / 0.085 / 0.092 -> 0.017 /
+  // 0.014 / 0.017 px, same detections. Cost: about 1 M instructions per such marker, +35 % (10-14
+  // px) and +60 % (14-20 px) instructions per frame at 640x480 (8 small markers per frame), nothing
+  // for larger markers. false = the border's sides only, for speed on many small markers. Default
+  // true.
+  bool refine_small_from_pattern = true;
 
   void validate() const;
 };

@@ -57,6 +57,21 @@ TEST(MarkerDetectorRendered, SmallMarkers) {
   expect_score("10-20 px", score_views(spec, kViews, 301), 0.85, 0.3);
 }
 
+// Under 20 px the corners come from a fit of the whole decoded pattern, every cell edge of it
+// (MarkerDetectorOptions::refine_small_from_pattern); the border's four sides alone give 0.08 px
+// at 14-20 px and 0.17 px at 10-14 px here.
+TEST(MarkerDetectorRendered, SmallMarkersHaveCornersFromTheirWholePattern) {
+  MarkerViewSpec spec = four_markers();
+  spec.markers_per_image = 8;
+  spec.stressors.noise_sigma_grey = 1.5;
+  spec.min_side_px = 14;
+  spec.max_side_px = 20;
+  expect_score("14-20 px", score_views(spec, kViews, 311), 1.0, 0.03);
+  spec.min_side_px = 10;
+  spec.max_side_px = 14;
+  expect_score("10-14 px", score_views(spec, kViews, 321), 0.8, 0.04);
+}
+
 TEST(MarkerDetectorRendered, NoiseAndUnevenLight) {
   // The area estimate of a sharp edge uses only the samples around the step once the side is
   // known to half a pixel (0.06 px over the whole profile).

@@ -1,0 +1,556 @@
+#include <waymark/detect/internal/pattern_refinement.h>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <vector>
+
+#include <Eigen/Cholesky>
+#include <Eigen/LU>
+
+namespace waymark::internal {
+namespace {
+
+// Pixels used: those within this many px of a grid line between two cells of different colour.
+// A sharp edge seen through a pixel and a moderate blur are spent within it; further pixels only
+// hold the levels, which the pixels on either side of each edge already give.
+constexpr double kEdgeReachPx = 1.5;
+// The fit reaches this far (cells) into the outermost known cells (the quiet ring, or the grid's
+// outer ring where no quiet ring is known): beyond, the unknown background would leak in.
+constexpr double kDomainInsetCells = 0.5;
+// Blur sigma (px): the start (a sharp lens plus the pixel's area, whose variance is 1/12 px^2 in
+// every direction) and the range it may take.
+constexpr double kStartSigmaPx = 0.4;
+constexpr double kMinSigmaPx = 0.15;
+constexpr double kMaxSigmaPx = 2.5;
+// Model evaluations after the first (each about 1 us per 40 pixels), and Levenberg-Marquardt
+// damping. From the edge-refined start a fit converges in 2..4.
+constexpr int kMaxEvaluations = 6;
+constexpr double kStartDamping = 1e-3;
+constexpr double kMaxDamping = 1e4;
+// Converged once an accepted step moves no printed-square corner by more than this, px.
+constexpr double kConvergedPx = 0.02;
+// Huber weights beyond this many robust sigmas of the start's residuals, and at least this many
+// grey levels (a clean render's residuals are mostly the model's own small mismatch).
+constexpr double kHuberSigmas = 2.5;
+constexpr double kMinHuberGrey = 3.0;
+// The fitted model must explain the pixels to this fraction of the marker's contrast (root mean
+// square): a pattern that fits worse is not what the image shows there.
+constexpr double kMaxRelativeRms = 0.2;
+// Fewer pixels than this cannot pin the 11 parameters and the planes down.
+constexpr std::size_t kMinPixels = 40;
+
+// Gauss-Newton parameters: 8 of the homography update, the blur's variance, and the dark and
+// contrast levels at the marker's centre. The light planes are solved linearly at each step (exact
+// for the given geometry); the two levels stay in the normal equations all the same, because blur
+// and contrast trade off on small cells and a step that ignored it would converge slowly. The
+// planes' slopes, weakly coupled to the geometry, are left out (half the cost of all 15).
+constexpr int kParams = 11;
+using Vector = Eigen::Matrix<double, kParams, 1>;
+using Matrix = Eigen::Matrix<double, kParams, kParams>;
+
+// The standard normal CDF and density, tabulated on [-kTableReach, kTableReach] and interpolated
+// linearly: an erf per grid line per pixel would cost more than the rest of the fit.
+constexpr double kTableReach = 4.0;
+constexpr int kTableSteps = 512;
+struct NormalTable {
+  std::array<double, kTableSteps + 2> cdf;
+  std::array<double, kTableSteps + 2> pdf;
+  NormalTable() {
+    for (int i = 0; i <= kTableSteps + 1; ++i) {
+      const double z = -kTableReach + 2 * kTableReach * i / kTableSteps;
+      cdf[static_cast<std::size_t>(i)] = 0.5 * std::erfc(-z / std::sqrt(2.0));
+      pdf[static_cast<std::size_t>(i)] = std::exp(-0.5 * z * z) / std::sqrt(2 * M_PI);
+    }
+  }
+  void at(double z, double& cdf_out, double& pdf_out) const {
+    const double t = (z + kTableReach) * (kTableSteps / (2 * kTableReach));
+    if (t <= 0) {
+      cdf_out = 0;
+      pdf_out = 0;
+      return;
+    }
+    if (t >= kTableSteps) {
+      cdf_out = 1;
+      pdf_out = 0;
+      return;
+    }
+    const int i = static_cast<int>(t);
+    const double f = t - i;
+    const std::size_t k = static_cast<std::size_t>(i);
+    cdf_out = cdf[k] + f * (cdf[k + 1] - cdf[k]);
+    pdf_out = pdf[k] + f * (pdf[k + 1] - pdf[k]);
+  }
+};
+
+const NormalTable& normal_table() {
+  static const NormalTable table;
+  return table;
+}
+
+// Grid lines within kWindowSigmas of a coordinate are summed (the tails beyond hold 0.1 % of the
+// blur), at most kMaxLines of them; a blur wider than kMaxBlurCells cells leaves too little of the
+// pattern to fit and is refused.
+constexpr double kWindowSigmas = 3.0;
+constexpr int kMaxLines = 24;
+constexpr double kMaxBlurCells = 2.5;
+
+// floor() for the range of grid coordinates, without a library call.
+int floor_int(double x) {
+  const int i = static_cast<int>(x);
+  return x < i ? i - 1 : i;
+}
+
+// The blurred indicator of every cell along one axis at coordinate u (cells), blur s (cells):
+// cell i covers [i, i+1], weight(i) = Phi((u - i) / s) - Phi((u - i - 1) / s), with its
+// derivatives in u and in the blur sigma (s = sigma * cells_per_px).
+struct AxisWeights {
+  int first = 0;  // the first cell
+  int count = 0;  // cells first .. first + count - 1; all others weigh ~0
+  std::array<double, kMaxLines> weight;
+  std::array<double, kMaxLines> d_u;
+  std::array<double, kMaxLines> d_sigma;
+
+  void compute(double u, double s, double inv_sigma) {
+    const NormalTable& table = normal_table();
+    const double inv_s = 1 / s;
+    const double reach = kWindowSigmas * s;
+    const int lo = floor_int(u - reach);
+    const int hi = std::min(lo + kMaxLines, floor_int(u + reach) + 1);
+    first = lo;
+    count = hi - lo;
+    double z_prev = (u - lo) * inv_s;
+    double cdf_prev = 0;
+    double pdf_prev = 0;
+    table.at(z_prev, cdf_prev, pdf_prev);
+    for (int i = 0; i < count; ++i) {
+      const double z = z_prev - inv_s;
+      double cdf = 0;
+      double pdf = 0;
+      table.at(z, cdf, pdf);
+      const std::size_t k = static_cast<std::size_t>(i);
+      weight[k] = cdf_prev - cdf;
+      d_u[k] = (pdf_prev - pdf) * inv_s;
+      d_sigma[k] = (pdf * z - pdf_prev * z_prev) * inv_sigma;
+      cdf_prev = cdf;
+      pdf_prev = pdf;
+      z_prev = z;
+    }
+  }
+};
+
+struct Pixel {
+  double x = 0;
+  double y = 0;
+  double grey = 0;
+  double lx = 0;  // position relative to the marker's centre, in marker sides (for the planes)
+  double ly = 0;
+};
+
+// The known pattern: cells [lo, hi)^2 in grid coordinates, 1 = white, padded all round with the
+// nearest known cell's colour (cells beyond the known ones only enter through the far tails of the
+// blur), so that the blur windows need no bounds checks.
+class Pattern {
+ public:
+  Pattern(const MarkerFamily& family, std::uint64_t sampled_code) {
+    const int cells = family.grid_cells();
+    bool outer_ring_black = true;
+    for (int i = 0; i < cells; ++i) {
+      for (const MarkerCell c : {MarkerCell{i, 0}, MarkerCell{i, cells - 1}, MarkerCell{0, i},
+                                 MarkerCell{cells - 1, i}}) {
+        if (family.is_white(sampled_code, c)) outer_ring_black = false;
+      }
+    }
+    // The quiet ring is known white only around a black outer ring (the decoder's rule too).
+    lo_ = outer_ring_black ? -1 : 0;
+    hi_ = outer_ring_black ? cells + 1 : cells;
+    const int known = hi_ - lo_;
+    std::vector<double> known_white(static_cast<std::size_t>(known * known));
+    for (int y = lo_; y < hi_; ++y) {
+      for (int x = lo_; x < hi_; ++x) {
+        const bool inside = x >= 0 && y >= 0 && x < cells && y < cells;
+        known_white[static_cast<std::size_t>((y - lo_) * known + (x - lo_))] =
+            !inside || family.is_white(sampled_code, MarkerCell{x, y}) ? 1 : 0;
+      }
+    }
+    stride_ = known + 2 * kPad;
+    white_.resize(static_cast<std::size_t>(stride_ * stride_));
+    for (int y = lo_ - kPad; y < hi_ + kPad; ++y) {
+      for (int x = lo_ - kPad; x < hi_ + kPad; ++x) {
+        const int kx = std::clamp(x, lo_, hi_ - 1) - lo_;
+        const int ky = std::clamp(y, lo_, hi_ - 1) - lo_;
+        white_[index(x, y)] = known_white[static_cast<std::size_t>(ky * known + kx)];
+      }
+    }
+  }
+  int lo() const { return lo_; }
+  int hi() const { return hi_; }
+  // Cells within kPad of the known ones only.
+  double white(int x, int y) const { return white_[index(x, y)]; }
+  // Row y from cell x on: white(x + i, y) = row(x, y)[i].
+  const double* row(int x, int y) const { return &white_[index(x, y)]; }
+
+  // The blur windows reach at most kWindowSigmas * kMaxBlurCells + 1 cells beyond the fitted
+  // pixels, which lie inside the known cells.
+  static constexpr int kPad = 12;
+
+ private:
+  std::size_t index(int x, int y) const {
+    return static_cast<std::size_t>((y - lo_ + kPad) * stride_ + (x - lo_ + kPad));
+  }
+  int lo_ = 0;
+  int hi_ = 0;
+  int stride_ = 0;
+  std::vector<double> white_;
+};
+
+// The model's geometric part at one pixel: the blurred coverage, its derivatives in the grid
+// coordinates and the blur sigma, and the normalised grid position the homography update uses.
+struct Shade {
+  double coverage = 0;
+  double d_ux = 0;
+  double d_uy = 0;
+  double d_sigma = 0;
+  double vx = 0;
+  double vy = 0;
+};
+
+using Light = Eigen::Matrix<double, 6, 1>;  // dark = l0 + l1 lx + l2 ly, contrast = l3 + ...
+
+// The parameters: 0..7 the update v -> (M v + t) / (g . v + 1) of v = (u - centre) / centre (u
+// the grid coordinates, so the update is well scaled for any grid), 8 the blur's variance (px^2),
+// 9 and 10 the dark and contrast levels.
+class Fit {
+ public:
+  Fit(const Pattern& pattern, int cells, std::vector<Pixel> pixels)
+      : pattern_(pattern), centre_(0.5 * cells), pixels_(std::move(pixels)) {}
+
+  std::size_t size() const { return pixels_.size(); }
+  double huber_grey = 0;  // 0 = plain least squares
+
+  // The geometric part of the model at every pixel; false when the blur spans more than
+  // kMaxBlurCells cells somewhere (or the homography folds the pattern).
+  bool shade(const Eigen::Matrix3d& image_to_grid, double sigma_px,
+             std::vector<Shade>& shades) const {
+    shades.resize(pixels_.size());
+    AxisWeights ax;
+    AxisWeights ay;
+    const double inv_sigma = 1 / sigma_px;
+    for (std::size_t n = 0; n < pixels_.size(); ++n) {
+      const Pixel& p = pixels_[n];
+      const Eigen::Vector3d h = image_to_grid * Eigen::Vector3d(p.x, p.y, 1.0);
+      const double w = h.z();
+      const double ux = h.x() / w;
+      const double uy = h.y() / w;
+      // Cells per px across the lines x = const and y = const (the gradients of ux and uy).
+      const double ax0 = image_to_grid(0, 0) - ux * image_to_grid(2, 0);
+      const double ax1 = image_to_grid(0, 1) - ux * image_to_grid(2, 1);
+      const double ay0 = image_to_grid(1, 0) - uy * image_to_grid(2, 0);
+      const double ay1 = image_to_grid(1, 1) - uy * image_to_grid(2, 1);
+      const double gx = std::sqrt(ax0 * ax0 + ax1 * ax1) / std::abs(w);
+      const double gy = std::sqrt(ay0 * ay0 + ay1 * ay1) / std::abs(w);
+      const double sx = sigma_px * gx;
+      const double sy = sigma_px * gy;
+      if (!(sx <= kMaxBlurCells && sy <= kMaxBlurCells && sx > 0 && sy > 0) ||
+          !(std::abs(ux - centre_) < 2 * centre_ && std::abs(uy - centre_) < 2 * centre_)) {
+        return false;
+      }
+      ax.compute(ux, sx, inv_sigma);
+      ay.compute(uy, sy, inv_sigma);
+      Shade& out = shades[n];
+      out = Shade{};
+      for (int j = 0; j < ay.count; ++j) {
+        const double* whites = pattern_.row(ax.first, ay.first + j);
+        double s = 0;
+        double s_du = 0;
+        double s_ds = 0;
+        for (int i = 0; i < ax.count; ++i) {
+          const double white = whites[i];
+          const std::size_t ii = static_cast<std::size_t>(i);
+          s += white * ax.weight[ii];
+          s_du += white * ax.d_u[ii];
+          s_ds += white * ax.d_sigma[ii];
+        }
+        const std::size_t jj = static_cast<std::size_t>(j);
+        out.coverage += ay.weight[jj] * s;
+        out.d_ux += ay.weight[jj] * s_du;
+        out.d_uy += ay.d_u[jj] * s;
+        out.d_sigma += ay.weight[jj] * s_ds + ay.d_sigma[jj] * s;
+      }
+      out.vx = (ux - centre_) / centre_;
+      out.vy = (uy - centre_) / centre_;
+    }
+    return true;
+  }
+
+  // The planes by linear least squares for the given shading; false when degenerate.
+  bool solve_light(const std::vector<Shade>& shades, Light& light) const {
+    // Moments of (1, lx, ly) with themselves weighted by 1, c and c^2, and of the grey.
+    Eigen::Matrix3d m0 = Eigen::Matrix3d::Zero();
+    Eigen::Matrix3d m1 = Eigen::Matrix3d::Zero();
+    Eigen::Matrix3d m2 = Eigen::Matrix3d::Zero();
+    Eigen::Vector3d g0 = Eigen::Vector3d::Zero();
+    Eigen::Vector3d g1 = Eigen::Vector3d::Zero();
+    for (std::size_t n = 0; n < pixels_.size(); ++n) {
+      const Pixel& p = pixels_[n];
+      const double c = shades[n].coverage;
+      const Eigen::Vector3d basis(1.0, p.lx, p.ly);
+      const Eigen::Matrix3d outer = basis * basis.transpose();
+      m0 += outer;
+      m1 += c * outer;
+      m2 += (c * c) * outer;
+      g0 += p.grey * basis;
+      g1 += (p.grey * c) * basis;
+    }
+    Eigen::Matrix<double, 6, 6> a;
+    a << m0, m1, m1, m2;
+    Light b;
+    b << g0, g1;
+    const Eigen::LDLT<Eigen::Matrix<double, 6, 6>> ldlt(a);
+    if (ldlt.info() != Eigen::Success) return false;
+    light = ldlt.solve(b);
+    return light.allFinite();
+  }
+
+  double residual(std::size_t n, const Shade& shade, const Light& l) const {
+    const Pixel& p = pixels_[n];
+    const double dark = l(0) + l(1) * p.lx + l(2) * p.ly;
+    const double contrast = l(3) + l(4) * p.lx + l(5) * p.ly;
+    return p.grey - (dark + contrast * shade.coverage);
+  }
+
+  // The Huber cost; `squared_sum` the plain sum of squared residuals.
+  double cost(const std::vector<Shade>& shades, const Light& light, double& squared_sum) const {
+    double cost = 0;
+    squared_sum = 0;
+    for (std::size_t n = 0; n < pixels_.size(); ++n) {
+      const double r = residual(n, shades[n], light);
+      const double ar = std::abs(r);
+      squared_sum += r * r;
+      cost +=
+          huber_grey <= 0 || ar <= huber_grey ? 0.5 * r * r : huber_grey * (ar - 0.5 * huber_grey);
+    }
+    return cost;
+  }
+
+  // |residual| of every pixel.
+  std::vector<double> abs_residuals(const std::vector<Shade>& shades, const Light& light) const {
+    std::vector<double> out(pixels_.size());
+    for (std::size_t n = 0; n < pixels_.size(); ++n)
+      out[n] = std::abs(residual(n, shades[n], light));
+    return out;
+  }
+
+  // The Huber-weighted Gauss-Newton normal equations J^T W J, J^T W r of the parameters at the
+  // planes `l`.
+  void normal_equations(const std::vector<Shade>& shades, double sigma_px, const Light& l,
+                        Matrix& normal, Vector& gradient) const {
+    // The blur's parameter is its variance: blurring is linear in it to first order (the heat
+    // equation), where a step in sigma overshoots or stalls.
+    const double half_inv_sigma = 0.5 / sigma_px;
+    normal.setZero();
+    gradient.setZero();
+    Vector row;
+    for (std::size_t n = 0; n < pixels_.size(); ++n) {
+      const Pixel& p = pixels_[n];
+      const Shade& s = shades[n];
+      const double r = residual(n, s, l);
+      const double ar = std::abs(r);
+      const double weight = huber_grey <= 0 || ar <= huber_grey ? 1.0 : huber_grey / ar;
+      const double contrast = l(3) + l(4) * p.lx + l(5) * p.ly;
+      const double cx = contrast * s.d_ux * centre_;
+      const double cy = contrast * s.d_uy * centre_;
+      const double cv = cx * s.vx + cy * s.vy;
+      row << cx * s.vx, cx * s.vy, cx, cy * s.vx, cy * s.vy, cy, -cv * s.vx, -cv * s.vy,
+          contrast * s.d_sigma * half_inv_sigma, 1.0, s.coverage;
+      // The whole outer product: fixed-size and vectorised, cheaper than the triangle by hand.
+      normal.noalias() += (weight * row) * row.transpose();
+      gradient += (weight * r) * row;
+    }
+  }
+
+  // image_to_grid after the update `step` (parameters 0..7).
+  Eigen::Matrix3d updated(const Eigen::Matrix3d& image_to_grid, const Vector& step) const {
+    Eigen::Matrix3d g;
+    g << 1 + step(0), step(1), step(2), step(3), 1 + step(4), step(5), step(6), step(7), 1;
+    Eigen::Matrix3d to_v;
+    to_v << 1 / centre_, 0, -1, 0, 1 / centre_, -1, 0, 0, 1;
+    Eigen::Matrix3d from_v;
+    from_v << centre_, 0, centre_, 0, centre_, centre_, 0, 0, 1;
+    return from_v * g * to_v * image_to_grid;
+  }
+
+ private:
+  const Pattern& pattern_;
+  double centre_;
+  std::vector<Pixel> pixels_;
+};
+
+std::array<Eigen::Vector2d, 4> printed_corners(const Eigen::Matrix3d& grid_to_image, int cells) {
+  std::array<Eigen::Vector2d, 4> corners;
+  const double g = cells;
+  const std::array<Eigen::Vector2d, 4> grid = {Eigen::Vector2d(0, 0), Eigen::Vector2d(g, 0),
+                                               Eigen::Vector2d(g, g), Eigen::Vector2d(0, g)};
+  for (std::size_t k = 0; k < 4; ++k) {
+    const Eigen::Vector3d q = grid_to_image * Eigen::Vector3d(grid[k].x(), grid[k].y(), 1.0);
+    corners[k] = q.head<2>() / q.z();
+  }
+  return corners;
+}
+
+double max_distance(const std::array<Eigen::Vector2d, 4>& a,
+                    const std::array<Eigen::Vector2d, 4>& b) {
+  double d = 0;
+  for (std::size_t k = 0; k < 4; ++k) d = std::max(d, (a[k] - b[k]).norm());
+  return d;
+}
+
+}  // namespace
+
+std::optional<PatternFit> refine_pattern(const cv::Mat& gray, const Homography& grid_to_image,
+                                         const MarkerFamily& family, std::uint64_t sampled_code,
+                                         double max_corner_shift_cells) {
+  const int cells = family.grid_cells();
+  const Pattern pattern(family, sampled_code);
+  const Eigen::Matrix3d start_image_to_grid = grid_to_image.matrix().inverse();
+  if (!start_image_to_grid.allFinite()) return std::nullopt;
+  const std::array<Eigen::Vector2d, 4> start_corners =
+      printed_corners(grid_to_image.matrix(), cells);
+  Eigen::Vector2d centre = Eigen::Vector2d::Zero();
+  for (const Eigen::Vector2d& c : start_corners) centre += 0.25 * c;
+  const double side_px =
+      0.25 *
+      ((start_corners[0] - start_corners[1]).norm() + (start_corners[1] - start_corners[2]).norm() +
+       (start_corners[2] - start_corners[3]).norm() + (start_corners[3] - start_corners[0]).norm());
+  if (!(side_px > 0)) return std::nullopt;
+  const double cell_px = side_px / cells;
+
+  // The pixels: within the known pattern (inset) and near a grid line between two colours.
+  std::vector<Pixel> pixels;
+  const double lo = pattern.lo() + kDomainInsetCells;
+  const double hi = pattern.hi() - kDomainInsetCells;
+  double min_x = gray.cols;
+  double min_y = gray.rows;
+  double max_x = -1;
+  double max_y = -1;
+  for (const Eigen::Vector2d& g : {Eigen::Vector2d(lo, lo), Eigen::Vector2d(hi, lo),
+                                   Eigen::Vector2d(hi, hi), Eigen::Vector2d(lo, hi)}) {
+    const Eigen::Vector2d p = grid_to_image.map(g);
+    if (!p.allFinite()) return std::nullopt;
+    min_x = std::min(min_x, p.x());
+    min_y = std::min(min_y, p.y());
+    max_x = std::max(max_x, p.x());
+    max_y = std::max(max_y, p.y());
+  }
+  const int x0 = std::max(0, static_cast<int>(std::floor(min_x)));
+  const int y0 = std::max(0, static_cast<int>(std::floor(min_y)));
+  const int x1 = std::min(gray.cols - 1, static_cast<int>(std::ceil(max_x)));
+  const int y1 = std::min(gray.rows - 1, static_cast<int>(std::ceil(max_y)));
+  const double reach_cells = kEdgeReachPx / cell_px;
+  for (int y = y0; y <= y1; ++y) {
+    const std::uint8_t* row = gray.ptr<std::uint8_t>(y);
+    for (int x = x0; x <= x1; ++x) {
+      const Eigen::Vector3d h = start_image_to_grid * Eigen::Vector3d(x, y, 1.0);
+      const double ux = h.x() / h.z();
+      const double uy = h.y() / h.z();
+      if (!(ux >= lo && ux <= hi && uy >= lo && uy <= hi)) continue;
+      const int cx = static_cast<int>(std::floor(ux));
+      const int cy = static_cast<int>(std::floor(uy));
+      const int nx = static_cast<int>(std::lround(ux));
+      const int ny = static_cast<int>(std::lround(uy));
+      const bool near_x = std::abs(ux - nx) < reach_cells;
+      const bool near_y = std::abs(uy - ny) < reach_cells;
+      const bool use = (near_x && near_y) ||
+                       (near_x && pattern.white(nx - 1, cy) != pattern.white(nx, cy)) ||
+                       (near_y && pattern.white(cx, ny - 1) != pattern.white(cx, ny));
+      if (!use) continue;
+      pixels.push_back(Pixel{static_cast<double>(x), static_cast<double>(y),
+                             static_cast<double>(row[x]), (x - centre.x()) / side_px,
+                             (y - centre.y()) / side_px});
+    }
+  }
+  if (pixels.size() < kMinPixels) return std::nullopt;
+  Fit fit(pattern, cells, std::move(pixels));
+
+  // A pass at a geometry and blur: the shading, the planes it implies and the cost there (the
+  // normal equations only where a step is taken from).
+  struct Pass {
+    Eigen::Matrix3d image_to_grid;
+    double sigma_px = kStartSigmaPx;
+    std::vector<Shade> shades;
+    Light light;
+    double cost = 0;
+    double squared_sum = 0;
+    Matrix normal;
+    Vector gradient;
+  };
+  auto run = [&fit](Pass& pass) {
+    if (!fit.shade(pass.image_to_grid, pass.sigma_px, pass.shades) ||
+        !fit.solve_light(pass.shades, pass.light) || std::abs(pass.light(3)) < 1) {
+      return false;
+    }
+    if (fit.huber_grey == 0) {
+      // The Huber scale, once, from the residuals at the start.
+      std::vector<double> residuals = fit.abs_residuals(pass.shades, pass.light);
+      const std::size_t mid = residuals.size() / 2;
+      std::nth_element(residuals.begin(), residuals.begin() + static_cast<std::ptrdiff_t>(mid),
+                       residuals.end());
+      fit.huber_grey = std::max(kMinHuberGrey, kHuberSigmas * 1.4826 * residuals[mid]);
+    }
+    pass.cost = fit.cost(pass.shades, pass.light, pass.squared_sum);
+    return true;
+  };
+  auto linearise = [&fit](Pass& pass) {
+    fit.normal_equations(pass.shades, pass.sigma_px, pass.light, pass.normal, pass.gradient);
+  };
+  Pass current;
+  current.image_to_grid = start_image_to_grid;
+  if (!run(current)) return std::nullopt;
+  linearise(current);
+  const double start_cost = current.cost;
+  const double rms_before = std::sqrt(current.squared_sum / fit.size());
+
+  double damping = kStartDamping;
+  bool converged = false;
+  Pass trial;
+  for (int evaluation = 0; evaluation < kMaxEvaluations && !converged; ++evaluation) {
+    Matrix a = current.normal;
+    a.diagonal() *= 1 + damping;
+    const Eigen::LDLT<Matrix> ldlt(a);
+    if (ldlt.info() != Eigen::Success) return std::nullopt;
+    const Vector step = ldlt.solve(current.gradient);
+    if (!step.allFinite()) return std::nullopt;
+    trial.image_to_grid = fit.updated(current.image_to_grid, step);
+    trial.sigma_px = std::sqrt(std::clamp(current.sigma_px * current.sigma_px + step(8),
+                                          kMinSigmaPx * kMinSigmaPx, kMaxSigmaPx * kMaxSigmaPx));
+    if (run(trial) && trial.cost < current.cost) {
+      const double moved = max_distance(printed_corners(trial.image_to_grid.inverse(), cells),
+                                        printed_corners(current.image_to_grid.inverse(), cells));
+      std::swap(current, trial);
+      damping = std::max(1e-7, 0.3 * damping);
+      converged = moved < kConvergedPx;
+      if (!converged) linearise(current);
+    } else {
+      damping *= 10;
+      if (damping > kMaxDamping) break;
+    }
+  }
+  if (!converged || !(current.cost < start_cost)) return std::nullopt;
+  const Light& light = current.light;
+  const double sigma_px = current.sigma_px;
+  const Eigen::Matrix3d& image_to_grid = current.image_to_grid;
+  const double squared_sum = current.squared_sum;
+  const double rms_after = std::sqrt(squared_sum / fit.size());
+  if (rms_after > kMaxRelativeRms * std::abs(light(3))) return std::nullopt;
+  const Eigen::Matrix3d refined = image_to_grid.inverse();
+  const std::array<Eigen::Vector2d, 4> corners = printed_corners(refined, cells);
+  if (max_distance(corners, start_corners) > max_corner_shift_cells * cell_px) return std::nullopt;
+  const std::array<Eigen::Vector2d, 4> grid = {Eigen::Vector2d(0, 0), Eigen::Vector2d(cells, 0),
+                                               Eigen::Vector2d(cells, cells),
+                                               Eigen::Vector2d(0, cells)};
+  const std::optional<Homography> h = Homography::from_points(grid, corners);
+  if (!h) return std::nullopt;
+  return PatternFit{*h, sigma_px, rms_before, rms_after};
+}
+
+}  // namespace waymark::internal

@@ -1,0 +1,48 @@
+#pragma once
+// Sub-pixel refinement of a decoded marker from its whole known pattern. Once a marker's code is
+// read, every cell edge is known, not only the border's four sides: on a small marker (cells of
+// 1.3..2.5 px) the interior edges hold most of the information about where the grid lies, and
+// fitting them all at once is not pulled by the neighbouring edges as a line fit to one side is.
+
+#include <cstdint>
+#include <optional>
+
+#include <opencv2/core/mat.hpp>
+
+#include <waymark/core/homography.h>
+#include <waymark/markers/family.h>
+
+namespace waymark::internal {
+
+struct PatternFit {
+  // Grid coordinates (cell (x, y) spans [x, x+1] x [y, y+1], printed square [0, cells]) to pixels.
+  Homography grid_to_image;
+  // The fitted blur: the sigma (px) of the Gaussian that, with the pixel's own area, best explains
+  // the edges.
+  double blur_sigma_px = 0;
+  // Root mean square of the grey residuals before (at the input homography) and after.
+  double rms_before_grey = 0;
+  double rms_after_grey = 0;
+};
+
+// Photometric least-squares fit of the marker's grid to `gray`. The model image is
+//   grey(p) = dark(p) + (light(p) - dark(p)) * coverage(p),
+// where coverage is the known binary pattern (the grid's cells as `family.is_white(sampled_code,
+// cell)` says, plus the white quiet ring when the printed square ends in a black ring) mapped
+// through the homography and blurred by a Gaussian standing for the optics and the pixel's own
+// area (each axis of the grid gets the marginal sigma of that Gaussian under the local Jacobian,
+// exact for straight edges, which is all but the cells' corners), and dark, light are planes over
+// the marker. Levenberg-Marquardt over 11 parameters (8 of a homography update, the blur's
+// variance, the dark and contrast levels; the planes are solved linearly at every step), on the
+// pixels within 1.5 px of a boundary between cells of different colour inside the known pattern,
+// with Huber weights so that a few occluded pixels do not pull the grid. The blur starts at
+// sigma 0.4 px (a sharp lens): it finds sigma 1 px, but a marker blurred more (sigma 1.5 px) does
+// not converge in the few steps allowed and keeps its start. `grid_to_image` is the start (the
+// edge-refined border); nullopt unless the fit converges, lowers the residual, explains the
+// pixels to a fifth of the contrast (rms) and moves no printed-square corner by more than
+// `max_corner_shift_cells` of a cell: the caller then keeps its start.
+std::optional<PatternFit> refine_pattern(const cv::Mat& gray, const Homography& grid_to_image,
+                                         const MarkerFamily& family, std::uint64_t sampled_code,
+                                         double max_corner_shift_cells);
+
+}  // namespace waymark::internal
