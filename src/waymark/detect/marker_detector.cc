@@ -32,6 +32,12 @@ constexpr double kPatternFitMaxSidePx = 20;
 // the fit corrects; a whole cell is where a grid shifted by one cell could match.
 constexpr double kPatternFitMaxShiftCells = 0.6;
 
+// A border cell thinner than this (px) gives the side profiles of edge_refinement.h no room: their
+// inner ends fall in the data cells, and the refinement fails on about one marker in twelve at
+// 10-14 px. Such a quad is decoded from the segmentation's corners (off by about half a pixel,
+// under half a cell), and reported only once the pattern fit has placed its grid.
+constexpr double kTinyBorderCellPx = 2.0;
+
 // Families that are sampled alike: same grid, same border square, same polarity.
 struct Layout {
   int cells = 0;
@@ -163,13 +169,21 @@ std::optional<Found> MarkerDetector::Impl::read_quad(const cv::Mat& gray,
   for (const Layout& layout : layouts) {
     if (layout.dark_inside != quad.dark_inside) continue;
     Quad corners = quad.corners_px;
+    // Whether the corners are still the segmentation's (see kTinyBorderCellPx).
+    bool unrefined = false;
     if (options.refine_corners) {
       // The segmentation places sides to about a searched pixel.
       const double max_shift_px = 1.5 * options.decimation;
       const std::optional<Quad> refined =
           internal::refine_quad(gray, corners, quad.dark_inside, layout.border_side, max_shift_px);
-      if (!refined) continue;
-      corners = *refined;
+      if (refined) {
+        corners = *refined;
+      } else if (options.refine_small_from_pattern &&
+                 mean_side(corners) / layout.border_side < kTinyBorderCellPx) {
+        unrefined = true;
+      } else {
+        continue;
+      }
     }
     const double o = layout.border_offset;
     const double e = layout.border_offset + layout.border_side;
@@ -192,12 +206,17 @@ std::optional<Found> MarkerDetector::Impl::read_quad(const cv::Mat& gray,
         continue;
       }
       Homography fitted = *grid_to_image;
+      bool pattern_fitted = false;
       if (options.refine_corners && options.refine_small_from_pattern &&
           mean_side(corners) * layout.cells / layout.border_side < kPatternFitMaxSidePx) {
         const std::optional<internal::PatternFit> fit = internal::refine_pattern(
             gray, *grid_to_image, family, sampled_code, kPatternFitMaxShiftCells);
-        if (fit) fitted = fit->grid_to_image;
+        if (fit) {
+          fitted = fit->grid_to_image;
+          pattern_fitted = true;
+        }
       }
+      if (unrefined && !pattern_fitted) continue;
       const double g = layout.cells;
       const Quad printed = {fitted.map(Eigen::Vector2d(0, 0)), fitted.map(Eigen::Vector2d(g, 0)),
                             fitted.map(Eigen::Vector2d(g, g)), fitted.map(Eigen::Vector2d(0, g))};

@@ -74,7 +74,10 @@ struct MarkerDetectorOptions {
   // every cell edge it shows (the known cells blurred by a fitted Gaussian, light and dark levels
   // as planes), where the border's four sides alone give few samples pulled by the neighbouring
   // cell edges. The fit is kept only when it converges, lowers the residual, explains the pixels
-  // and moves no corner by more than 0.6 cell; otherwise the border's corners stay.
+  // and moves no corner by more than 0.6 cell; otherwise the border's corners stay. A marker whose
+  // border cells are under 2 px, where the side refinement can fail, is then also read from the
+  // segmentation's corners and kept only if the fit succeeds (10-14 px recall: 91 / 90 / 94 ->
+  // 94 / 94 / 95 %).
   // bench/markers (seed 20261214, 640x480 / 1280x720 / 1920x1080): corner RMSE at 10-14 px
   // 0.18 / 0.18 / 0.21 -> 0.017 / 0.015 / 0.016 px, at 14-20 px 0.094 / 0.085 / 0.092 -> 0.017 /
   // 0.014 / 0.017 px, same detections. Cost: about 1 M instructions per such marker, +35 % (10-14

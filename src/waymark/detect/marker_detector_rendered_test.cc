@@ -72,6 +72,18 @@ TEST(MarkerDetectorRendered, SmallMarkersHaveCornersFromTheirWholePattern) {
   expect_score("10-14 px", score_views(spec, kViews, 321), 0.8, 0.04);
 }
 
+// Border cells under 2 px leave the side profiles no room, and the edge refinement fails on some
+// 10-12 px markers; their quads are then decoded from the segmentation's corners and kept only
+// once the pattern fit places the grid (50 of 64 found without that, 53 with it).
+TEST(MarkerDetectorRendered, TinyMarkersAreReadFromTheSegmentationAndFittedToTheirPattern) {
+  MarkerViewSpec spec = four_markers();
+  spec.markers_per_image = 8;
+  spec.stressors.noise_sigma_grey = 1.5;
+  spec.min_side_px = 10;
+  spec.max_side_px = 12;
+  expect_score("10-12 px", score_views(spec, kViews, 341), 0.82, 0.04);
+}
+
 TEST(MarkerDetectorRendered, NoiseAndUnevenLight) {
   // The area estimate of a sharp edge uses only the samples around the step once the side is
   // known to half a pixel (0.06 px over the whole profile).
