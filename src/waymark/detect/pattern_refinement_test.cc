@@ -98,6 +98,16 @@ TEST(PatternRefinement, SmallMarkersLandOnTheTrueCornersFromAStartAQuarterPixelO
   EXPECT_LT(outcome.fitted_rmse_px(), 0.025);
 }
 
+TEST(PatternRefinement, TinyMarkersAreFittedOnEveryPixel) {
+  // Under 12 px a checkerboard half of the pixels would leave about 0.03 px here.
+  MarkerViewSpec spec = small_markers();
+  spec.max_side_px = 12;
+  const Outcome outcome = fit_views(spec, 4, 12, 0.25);
+  EXPECT_GT(outcome.start_rmse_px(), 0.12);
+  EXPECT_GE(outcome.fitted, outcome.markers * 9 / 10);
+  EXPECT_LT(outcome.fitted_rmse_px(), 0.025);
+}
+
 TEST(PatternRefinement, SeveralFamiliesIncludingAReversedBorder) {
   MarkerViewSpec spec = small_markers();
   spec.families = {"apriltag_41h12", "aruco_4x4_50", "apriltag_36h11"};

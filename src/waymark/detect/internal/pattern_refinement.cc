@@ -11,10 +11,15 @@
 namespace waymark::internal {
 namespace {
 
-// Pixels used: those within this many px of a grid line between two cells of different colour.
-// A sharp edge seen through a pixel and a moderate blur are spent within it; further pixels only
-// hold the levels, which the pixels on either side of each edge already give.
-constexpr double kEdgeReachPx = 1.5;
+// Pixels used: those with cells of both colours within this many px (each way, in grid
+// directions). A sharp edge seen through a pixel and a moderate blur are mostly spent within it;
+// further pixels only hold the levels, which the pixels on either side of each edge already give.
+constexpr double kEdgeReachPx = 1.0;
+// Markers of this printed side (px) and more are fitted on every other pixel: half of them give
+// most of the accuracy (corner RMSE at 14-20 px, noise sigma 1.5 grey: 0.014 -> 0.017 px) at half
+// the cost. Below, too few pixels remain for some markers (the detector's corner RMSE at 10-12
+// px: 0.020 px, 0.046 subsampled from 11 px on, 0.048 subsampled throughout).
+constexpr double kSubsampleFromSidePx = 12;
 // The fit reaches this far (cells) into the outermost known cells (the quiet ring, or the grid's
 // outer ring where no quiet ring is known): beyond, the unknown background would leak in.
 constexpr double kDomainInsetCells = 0.5;
@@ -24,12 +29,15 @@ constexpr double kStartSigmaPx = 0.4;
 constexpr double kMinSigmaPx = 0.15;
 constexpr double kMaxSigmaPx = 2.5;
 // Model evaluations after the first (each about 1 us per 40 pixels), and Levenberg-Marquardt
-// damping. From the edge-refined start a fit converges in 2..4.
-constexpr int kMaxEvaluations = 6;
+// damping. From the edge-refined start a fit converges after 1..3 evaluated steps (most often 1,
+// then a small step taken unevaluated, see kConvergedPx).
+constexpr int kMaxEvaluations = 4;
 constexpr double kStartDamping = 1e-3;
 constexpr double kMaxDamping = 1e4;
-// Converged once an accepted step moves no printed-square corner by more than this, px.
-constexpr double kConvergedPx = 0.02;
+// Converged once an accepted step moves no printed-square corner by more than this, px; a step
+// predicted to move less, from a point that already lowered the cost, is taken without evaluating
+// the model there. 0.02: about 10 % more evaluations for 0.001..0.002 px less corner RMSE.
+constexpr double kConvergedPx = 0.05;
 // Huber weights beyond this many robust sigmas of the start's residuals, and at least this many
 // grey levels (a clean render's residuals are mostly the model's own small mismatch).
 constexpr double kHuberSigmas = 2.5;
@@ -154,11 +162,21 @@ class Pattern {
  public:
   Pattern(const MarkerFamily& family, std::uint64_t sampled_code) {
     const int cells = family.grid_cells();
+    // is_white() decodes the code's bit order on every call: once per cell.
+    std::vector<double> grid_white(static_cast<std::size_t>(cells * cells));
+    for (int y = 0; y < cells; ++y) {
+      for (int x = 0; x < cells; ++x) {
+        grid_white[static_cast<std::size_t>(y * cells + x)] =
+            family.is_white(sampled_code, MarkerCell{x, y}) ? 1 : 0;
+      }
+    }
+    auto grid_at = [&](int x, int y) {
+      return grid_white[static_cast<std::size_t>(y * cells + x)];
+    };
     bool outer_ring_black = true;
     for (int i = 0; i < cells; ++i) {
-      for (const MarkerCell c : {MarkerCell{i, 0}, MarkerCell{i, cells - 1}, MarkerCell{0, i},
-                                 MarkerCell{cells - 1, i}}) {
-        if (family.is_white(sampled_code, c)) outer_ring_black = false;
+      if (grid_at(i, 0) + grid_at(i, cells - 1) + grid_at(0, i) + grid_at(cells - 1, i) > 0) {
+        outer_ring_black = false;
       }
     }
     // The quiet ring is known white only around a black outer ring (the decoder's rule too).
@@ -170,7 +188,7 @@ class Pattern {
       for (int x = lo_; x < hi_; ++x) {
         const bool inside = x >= 0 && y >= 0 && x < cells && y < cells;
         known_white[static_cast<std::size_t>((y - lo_) * known + (x - lo_))] =
-            !inside || family.is_white(sampled_code, MarkerCell{x, y}) ? 1 : 0;
+            inside ? grid_at(x, y) : 1;
       }
     }
     stride_ = known + 2 * kPad;
@@ -344,29 +362,37 @@ class Fit {
   // The Huber-weighted Gauss-Newton normal equations J^T W J, J^T W r of the parameters at the
   // planes `l`.
   void normal_equations(const std::vector<Shade>& shades, double sigma_px, const Light& l,
-                        Matrix& normal, Vector& gradient) const {
+                        Matrix& normal, Vector& gradient) {
     // The blur's parameter is its variance: blurring is linear in it to first order (the heat
     // equation), where a step in sigma overshoots or stalls.
     const double half_inv_sigma = 0.5 / sigma_px;
-    normal.setZero();
-    gradient.setZero();
-    Vector row;
+    // The rows scaled by the square roots of their weights, then one matrix product: a rank-one
+    // update per pixel would load and store the whole 11 x 11 sum for every pixel. Single
+    // precision (four lanes instead of two) is ample for a Gauss-Newton step of a few hundred
+    // pixels whose grey levels hold 8 bits.
+    jacobian_.resize(static_cast<Eigen::Index>(pixels_.size()), kParams);
+    weighted_residual_.resize(static_cast<Eigen::Index>(pixels_.size()));
     for (std::size_t n = 0; n < pixels_.size(); ++n) {
       const Pixel& p = pixels_[n];
       const Shade& s = shades[n];
       const double r = residual(n, s, l);
       const double ar = std::abs(r);
-      const double weight = huber_grey <= 0 || ar <= huber_grey ? 1.0 : huber_grey / ar;
-      const double contrast = l(3) + l(4) * p.lx + l(5) * p.ly;
+      const double root_weight =
+          huber_grey <= 0 || ar <= huber_grey ? 1.0 : std::sqrt(huber_grey / ar);
+      const double contrast = (l(3) + l(4) * p.lx + l(5) * p.ly) * root_weight;
       const double cx = contrast * s.d_ux * centre_;
       const double cy = contrast * s.d_uy * centre_;
       const double cv = cx * s.vx + cy * s.vy;
-      row << cx * s.vx, cx * s.vy, cx, cy * s.vx, cy * s.vy, cy, -cv * s.vx, -cv * s.vy,
-          contrast * s.d_sigma * half_inv_sigma, 1.0, s.coverage;
-      // The whole outer product: fixed-size and vectorised, cheaper than the triangle by hand.
-      normal.noalias() += (weight * row) * row.transpose();
-      gradient += (weight * r) * row;
+      const Eigen::Index i = static_cast<Eigen::Index>(n);
+      jacobian_.row(i) << static_cast<float>(cx * s.vx), static_cast<float>(cx * s.vy),
+          static_cast<float>(cx), static_cast<float>(cy * s.vx), static_cast<float>(cy * s.vy),
+          static_cast<float>(cy), static_cast<float>(-cv * s.vx), static_cast<float>(-cv * s.vy),
+          static_cast<float>(contrast * s.d_sigma * half_inv_sigma),
+          static_cast<float>(root_weight), static_cast<float>(root_weight * s.coverage);
+      weighted_residual_(i) = static_cast<float>(root_weight * r);
     }
+    normal = (jacobian_.transpose() * jacobian_).cast<double>();
+    gradient = (jacobian_.transpose() * weighted_residual_).cast<double>();
   }
 
   // image_to_grid after the update `step` (parameters 0..7).
@@ -384,6 +410,9 @@ class Fit {
   const Pattern& pattern_;
   double centre_;
   std::vector<Pixel> pixels_;
+  // normal_equations()'s buffers, kept between steps.
+  Eigen::Matrix<float, Eigen::Dynamic, kParams> jacobian_;
+  Eigen::VectorXf weighted_residual_;
 };
 
 std::array<Eigen::Vector2d, 4> printed_corners(const Eigen::Matrix3d& grid_to_image, int cells) {
@@ -447,23 +476,28 @@ std::optional<PatternFit> refine_pattern(const cv::Mat& gray, const Homography& 
   const int x1 = std::min(gray.cols - 1, static_cast<int>(std::ceil(max_x)));
   const int y1 = std::min(gray.rows - 1, static_cast<int>(std::ceil(max_y)));
   const double reach_cells = kEdgeReachPx / cell_px;
+  const int pixel_step = side_px >= kSubsampleFromSidePx ? 2 : 1;
   for (int y = y0; y <= y1; ++y) {
     const std::uint8_t* row = gray.ptr<std::uint8_t>(y);
-    for (int x = x0; x <= x1; ++x) {
+    // On markers of kSubsampleFromSidePx and more, every other pixel, as the black squares of a
+    // checkerboard: neighbouring pixels on an edge see nearly the same part of it.
+    const int first_x = pixel_step == 2 ? x0 + ((x0 + y) & 1) : x0;
+    for (int x = first_x; x <= x1; x += pixel_step) {
       const Eigen::Vector3d h = start_image_to_grid * Eigen::Vector3d(x, y, 1.0);
       const double ux = h.x() / h.z();
       const double uy = h.y() / h.z();
       if (!(ux >= lo && ux <= hi && uy >= lo && uy <= hi)) continue;
-      const int cx = static_cast<int>(std::floor(ux));
-      const int cy = static_cast<int>(std::floor(uy));
-      const int nx = static_cast<int>(std::lround(ux));
-      const int ny = static_cast<int>(std::lround(uy));
-      const bool near_x = std::abs(ux - nx) < reach_cells;
-      const bool near_y = std::abs(uy - ny) < reach_cells;
-      const bool use = (near_x && near_y) ||
-                       (near_x && pattern.white(nx - 1, cy) != pattern.white(nx, cy)) ||
-                       (near_y && pattern.white(cx, ny - 1) != pattern.white(cx, ny));
-      if (!use) continue;
+      // Used when the cells within reach (a square of half-side reach_cells) are not all of one
+      // colour: inside a block of one colour only the levels could be learnt.
+      const int cx0 = floor_int(ux - reach_cells);
+      const int cx1 = floor_int(ux + reach_cells);
+      const int cy0 = floor_int(uy - reach_cells);
+      const int cy1 = floor_int(uy + reach_cells);
+      double whites = 0;
+      for (int cy = cy0; cy <= cy1; ++cy) {
+        for (int cx = cx0; cx <= cx1; ++cx) whites += pattern.white(cx, cy);
+      }
+      if (whites == 0 || whites == (cx1 - cx0 + 1) * (cy1 - cy0 + 1)) continue;
       pixels.push_back(Pixel{static_cast<double>(x), static_cast<double>(y),
                              static_cast<double>(row[x]), (x - centre.x()) / side_px,
                              (y - centre.y()) / side_px});
@@ -512,6 +546,7 @@ std::optional<PatternFit> refine_pattern(const cv::Mat& gray, const Homography& 
 
   double damping = kStartDamping;
   bool converged = false;
+  bool improved = false;
   Pass trial;
   for (int evaluation = 0; evaluation < kMaxEvaluations && !converged; ++evaluation) {
     Matrix a = current.normal;
@@ -523,11 +558,19 @@ std::optional<PatternFit> refine_pattern(const cv::Mat& gray, const Homography& 
     trial.image_to_grid = fit.updated(current.image_to_grid, step);
     trial.sigma_px = std::sqrt(std::clamp(current.sigma_px * current.sigma_px + step(8),
                                           kMinSigmaPx * kMinSigmaPx, kMaxSigmaPx * kMaxSigmaPx));
-    if (run(trial) && trial.cost < current.cost) {
-      const double moved = max_distance(printed_corners(trial.image_to_grid.inverse(), cells),
-                                        printed_corners(current.image_to_grid.inverse(), cells));
+    const double moved = max_distance(printed_corners(trial.image_to_grid.inverse(), cells),
+                                      printed_corners(current.image_to_grid.inverse(), cells));
+    if (improved && moved < kConvergedPx) {
+      // A step this small from a point that already lowered the cost is taken without being
+      // evaluated (the shading would cost as much as a step): the levels and the residual stay
+      // those of the point it starts from.
+      current.image_to_grid = trial.image_to_grid;
+      current.sigma_px = trial.sigma_px;
+      converged = true;
+    } else if (run(trial) && trial.cost < current.cost) {
       std::swap(current, trial);
       damping = std::max(1e-7, 0.3 * damping);
+      improved = true;
       converged = moved < kConvergedPx;
       if (!converged) linearise(current);
     } else {

@@ -20,7 +20,9 @@ struct PatternFit {
   // The fitted blur: the sigma (px) of the Gaussian that, with the pixel's own area, best explains
   // the edges.
   double blur_sigma_px = 0;
-  // Root mean square of the grey residuals before (at the input homography) and after.
+  // Root mean square of the grey residuals over the fitted pixels before (at the input
+  // homography) and after (at the last evaluated step, which the final step, if taken unevaluated,
+  // moves by less than 0.05 px).
   double rms_before_grey = 0;
   double rms_after_grey = 0;
 };
@@ -34,13 +36,14 @@ struct PatternFit {
 // exact for straight edges, which is all but the cells' corners), and dark, light are planes over
 // the marker. Levenberg-Marquardt over 11 parameters (8 of a homography update, the blur's
 // variance, the dark and contrast levels; the planes are solved linearly at every step), on the
-// pixels within 1.5 px of a boundary between cells of different colour inside the known pattern,
-// with Huber weights so that a few occluded pixels do not pull the grid. The blur starts at
-// sigma 0.4 px (a sharp lens): it finds sigma 1 px, but a marker blurred more (sigma 1.5 px) does
-// not converge in the few steps allowed and keeps its start. `grid_to_image` is the start (the
-// edge-refined border); nullopt unless the fit converges, lowers the residual, explains the
-// pixels to a fifth of the contrast (rms) and moves no printed-square corner by more than
-// `max_corner_shift_cells` of a cell: the caller then keeps its start.
+// pixels with cells of both colours within 1 px inside the known pattern (every other one, as a
+// checkerboard, on markers of 12 px and more), with Huber weights so that a few occluded pixels do
+// not pull the grid. The blur starts at sigma 0.4 px (a sharp lens): it finds sigma 1 px, but a
+// marker blurred more (sigma 1.5 px) does not converge in the few steps allowed and keeps its
+// start. `grid_to_image` is the start (the edge-refined border); nullopt unless the fit converges,
+// lowers the residual, explains the pixels to a fifth of the contrast (rms) and moves no
+// printed-square corner by more than `max_corner_shift_cells` of a cell: the caller then keeps its
+// start.
 std::optional<PatternFit> refine_pattern(const cv::Mat& gray, const Homography& grid_to_image,
                                          const MarkerFamily& family, std::uint64_t sampled_code,
                                          double max_corner_shift_cells);
