@@ -79,11 +79,10 @@ struct MarkerDetectorOptions {
   // segmentation's corners and kept only if the fit succeeds (10-14 px recall: 91 / 90 / 94 ->
   // 94 / 94 / 95 %).
   // bench/markers (seed 20261214, 640x480 / 1280x720 / 1920x1080): corner RMSE at 10-14 px
-  // 0.18 / 0.18 / 0.21 -> 0.017 / 0.015 / 0.016 px, at 14-20 px 0.094 / 0.085 / 0.092 -> 0.017 /
-  // 0.014 / 0.017 px, same detections. Cost: about 1 M instructions per such marker, +35 % (10-14
-  // px) and +60 % (14-20 px) instructions per frame at 640x480 (8 small markers per frame), nothing
-  // for larger markers. false = the border's sides only, for speed on many small markers. Default
-  // true.
+  // 0.18 / 0.18 / 0.21 -> 0.021 / 0.020 / 0.020 px, at 14-20 px 0.094 / 0.085 / 0.092 -> 0.020 /
+  // 0.017 / 0.018 px. Cost: about 0.4 M instructions per such marker, +30 % instructions per frame
+  // at 640x480 with 8 markers of 10-20 px, nothing for larger markers. false = the border's sides
+  // only, for speed on many small markers. Default true.
   bool refine_small_from_pattern = true;
 
   void validate() const;
