@@ -16,6 +16,7 @@ waymark_add_module(detect
 
 if(WAYMARK_BUILD_TESTS)
   waymark_add_test(detect internal/blob_segmentation_test.cc)
+  waymark_add_test(detect internal/threshold_test.cc)
   waymark_add_test(detect marker_detector_ids_test.cc)
   waymark_add_test(detect marker_detector_false_positive_test.cc DEPENDS opencv_imgcodecs)
   waymark_add_test(detect marker_detector_rendered_test.cc DEPENDS waymark_sim)

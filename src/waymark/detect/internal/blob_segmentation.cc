@@ -31,48 +31,60 @@ std::uint64_t nonzero_byte_bits(std::uint64_t word) {
   return ((high >> 7) * 0x0102040810204080ULL) >> 56;
 }
 
+// Bit i set where pixel i of the `count` (at most 64) from `pixels` is nonzero.
+std::uint64_t set_bits(const std::uint8_t* pixels, int count) {
+  std::uint64_t bits = 0;
+  int k = 0;
+  for (; k + 8 <= count; k += 8) {
+    std::uint64_t word;
+    std::memcpy(&word, pixels + k, sizeof word);
+    if constexpr (std::endian::native == std::endian::big) word = __builtin_bswap64(word);
+    bits |= nonzero_byte_bits(word) << k;
+  }
+  for (; k < count; ++k) {
+    if (pixels[k] != 0) bits |= std::uint64_t{1} << k;
+  }
+  return bits;
+}
+
+// The same for 64 pixels, the whole of all but a row's last word: with SSE2 in four compares,
+// without a loop.
+std::uint64_t set_bits_of_64(const std::uint8_t* pixels) {
+#if defined(__SSE2__)
+  const __m128i zero = _mm_setzero_si128();
+  auto unset16 = [&](int k) {
+    const __m128i chunk = _mm_loadu_si128(reinterpret_cast<const __m128i*>(pixels + k));
+    return static_cast<std::uint64_t>(
+        static_cast<unsigned>(_mm_movemask_epi8(_mm_cmpeq_epi8(chunk, zero))));
+  };
+  return ~(unset16(0) | unset16(16) << 16 | unset16(32) << 32 | unset16(48) << 48);
+#else
+  return set_bits(pixels, 32) | set_bits(pixels + 32, 32) << 32;
+#endif
+}
+
 // Appends the runs of set pixels of one row. The row is read 64 pixels at a time as a bit mask,
 // and runs are found from its bit transitions: a cluttered row has a run every few pixels, which
 // byte-by-byte scanning would pay for in branches.
 void set_runs_of_row(const std::uint8_t* row, int width, int y, std::vector<Run>& runs) {
-  int run_start = -1;  // first pixel of the run in progress, -1 when outside a run
+  int run_start = -1;        // first pixel of the run in progress, -1 when outside a run
+  std::uint64_t before = 0;  // 1 if the last pixel of the previous 64 is set
   for (int base = 0; base < width; base += 64) {
     const int count = std::min(64, width - base);
-    std::uint64_t bits = 0;
-    int k = 0;
-#if defined(__SSE2__)
-    const __m128i zero = _mm_setzero_si128();
-    for (; k + 16 <= count; k += 16) {
-      const __m128i pixels = _mm_loadu_si128(reinterpret_cast<const __m128i*>(row + base + k));
-      const auto unset_bits =
-          static_cast<unsigned>(_mm_movemask_epi8(_mm_cmpeq_epi8(pixels, zero)));
-      bits |= static_cast<std::uint64_t>(~unset_bits & 0xFFFFu) << k;
-    }
-#endif
-    for (; k + 8 <= count; k += 8) {
-      std::uint64_t word;
-      std::memcpy(&word, row + base + k, sizeof word);
-      if constexpr (std::endian::native == std::endian::big) word = __builtin_bswap64(word);
-      bits |= nonzero_byte_bits(word) << k;
-    }
-    for (; k < count; ++k) {
-      if (row[base + k] != 0) bits |= std::uint64_t{1} << k;
-    }
-    const std::uint64_t valid = count == 64 ? ~std::uint64_t{0} : (std::uint64_t{1} << count) - 1;
-    const std::uint64_t unset = ~bits & valid;
-    int from = 0;  // bits below this are done
-    for (;;) {
-      const std::uint64_t ahead = ~std::uint64_t{0} << from;
+    const std::uint64_t bits =
+        count == 64 ? set_bits_of_64(row + base) : set_bits(row + base, count);
+    // Bit i set where pixel i differs from the one before it: a run starts there, or ended just
+    // before it. Pixels past the row's end are unset, so a run reaching the end of a partial last
+    // 64 ends there too.
+    std::uint64_t changes = bits ^ (bits << 1 | before);
+    before = bits >> 63;
+    while (changes != 0) {
+      const int x = base + std::countr_zero(changes);
+      changes &= changes - 1;
       if (run_start < 0) {
-        const std::uint64_t starts = bits & ahead;
-        if (starts == 0) break;
-        from = std::countr_zero(starts);
-        run_start = base + from;
+        run_start = x;
       } else {
-        const std::uint64_t ends = unset & ahead;
-        if (ends == 0) break;
-        from = std::countr_zero(ends);
-        runs.push_back(Run{run_start, base + from - 1, y, static_cast<int>(runs.size())});
+        runs.push_back(Run{run_start, x - 1, y, static_cast<int>(runs.size())});
         run_start = -1;
       }
     }
@@ -135,7 +147,7 @@ void join_rows(std::vector<Run>& runs, int prev, int cur, int end, int slack) {
 // `touches_border`.
 std::vector<Blob> collect(std::vector<Run>& runs, bool is_hole, std::vector<int>& tree_of_run,
                           const std::vector<bool>* outside, std::vector<bool>* touches_border) {
-  tree_of_run.assign(runs.size(), -1);
+  tree_of_run.resize(runs.size());
   std::vector<Blob> blobs;
   for (int i = 0; i < static_cast<int>(runs.size()); ++i) {
     // Links always point to earlier runs, so a run's link already has its blob index.
@@ -245,7 +257,10 @@ BlobSegmentation::BlobSegmentation(const cv::Mat& mask, bool components, bool ho
   std::vector<Blob> set_blobs = collect(set_runs, false, component_of_run, nullptr, nullptr);
   const int component_count = static_cast<int>(set_blobs.size());
   if (!holes) {
-    if (components) blobs_.assign(set_blobs.rbegin(), set_blobs.rend());
+    if (components) {
+      blobs_ = std::move(set_blobs);
+      std::reverse(blobs_.begin(), blobs_.end());
+    }
     return;
   }
   // cv::findContours(RETR_CCOMP) lists the components last found first, each followed by its
