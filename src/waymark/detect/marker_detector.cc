@@ -197,7 +197,7 @@ std::optional<Found> MarkerDetector::Impl::read_quad(const cv::Mat& gray,
     if (!greys) continue;
     for (std::size_t index : layout.decoders) {
       const std::optional<internal::DecodedCells> decoded = decoders[index].decode(*greys, limits);
-      if (!decoded) continue;
+      if (!decoded || (quad.gap_bridged && decoded->match.hamming > 0)) continue;
       const MarkerFamily& family = decoders[index].family();
       const std::uint64_t sampled_code =
           family.rotate(family.code(decoded->match.id), decoded->match.rotation);

@@ -1,9 +1,11 @@
 #include <waymark/detect/internal/quad_candidates.h>
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <cstdint>
 #include <limits>
+#include <numbers>
 #include <span>
 
 #include <opencv2/imgproc.hpp>
@@ -17,6 +19,13 @@ namespace {
 // A blob's area over its convex hull's: a square is 1; an occluder biting a tenth of the border
 // leaves well above this, while rings, letters and clutter fall below.
 constexpr double kMinSolidity = 0.8;
+// Only blobs whose box is at least this many searched px each way are bridged (bridge_ring_gap):
+// most clutter is smaller, and a marker much smaller has cells too thin to be read with its ring
+// cut.
+constexpr int kMinBridgedBoxPx = 24;
+// A cut ring's boundary still encloses the ring's own dark pixels (and the data cells joined to
+// it): at least this fraction of its outline's area (an 8-cell ring alone is 0.44).
+constexpr double kMinCutRingSolidity = 0.4;
 
 // Twice the area enclosed by a closed polygon (non-negative).
 std::int64_t area2(std::span<const cv::Point> polygon) {
@@ -30,26 +39,146 @@ std::int64_t area2(std::span<const cv::Point> polygon) {
   return sum < 0 ? -sum : sum;
 }
 
+// Directions E, SE, S, SW, W, NW, N, NE on screen.
+constexpr int kDx[8] = {1, 1, 0, -1, -1, -1, 0, 1};
+constexpr int kDy[8] = {0, 1, 1, 1, 0, -1, -1, -1};
+
 // Twice the area of the octagon through the boundary's extreme points along x, y and the two
 // diagonals. They lie on the convex hull in this order, so this is at most twice the hull's area:
-// enough to reject most ragged blobs without computing the hull.
-std::int64_t extreme_octagon_area2(std::span<const cv::Point> boundary) {
-  // Per direction (E, SE, S, SW, W, NW, N, NE on screen) the point maximising it.
-  static constexpr int kDx[8] = {1, 1, 0, -1, -1, -1, 0, 1};
-  static constexpr int kDy[8] = {0, 1, 1, 1, 0, -1, -1, -1};
+// enough to reject most ragged blobs without computing the hull. `outline` gets the boundary's
+// outline: per direction both ends of the points maximising it (a side along that direction has
+// many), clockwise on screen; it lies on the hull, and for a quad it is the quad, however turned.
+std::int64_t extreme_octagon_area2(std::span<const cv::Point> boundary,
+                                   std::array<cv::Point, 16>& outline) {
+  // Per direction the first point maximising it, and the ends of those that do.
   std::array<cv::Point, 8> extreme;
   std::array<int, 8> best;
+  std::array<int, 8> first_along{};
+  std::array<int, 8> last_along{};
   best.fill(std::numeric_limits<int>::min());
   for (const cv::Point& p : boundary) {
     for (int d = 0; d < 8; ++d) {
       const int value = kDx[d] * p.x + kDy[d] * p.y;
+      if (value < best[d]) continue;
+      // Along the tie, clockwise on screen: (-dy, dx).
+      const int along = -kDy[d] * p.x + kDx[d] * p.y;
+      const std::size_t k = static_cast<std::size_t>(2 * d);
       if (value > best[d]) {
         best[d] = value;
         extreme[d] = p;
+        first_along[d] = last_along[d] = along;
+        outline[k] = outline[k + 1] = p;
+      } else if (along < first_along[d]) {
+        first_along[d] = along;
+        outline[k] = p;
+      } else if (along > last_along[d]) {
+        last_along[d] = along;
+        outline[k + 1] = p;
       }
     }
   }
   return area2(extreme);
+}
+
+// The edges of a closed polygon (repeated vertices skipped), for distance tests.
+class Outline {
+ public:
+  explicit Outline(std::span<const cv::Point> polygon) {
+    cv::Point previous = polygon.back();
+    for (const cv::Point& q : polygon) {
+      if (q == previous) continue;
+      const cv::Point2d d = q - previous;
+      edges_[count_++] = Edge{cv::Point2d(previous), d, 1.0 / d.dot(d)};
+      length_ += std::sqrt(d.dot(d));
+      previous = q;
+    }
+  }
+  double length() const { return length_; }
+  // The squared distance from p to the outline, or any value up to max_distance2 once p is found
+  // within that; `hint` (updated) is the edge tried first, the one the previous point of a
+  // boundary was near.
+  double distance2(const cv::Point& p, double max_distance2, int& hint) const {
+    double best = std::numeric_limits<double>::infinity();
+    for (int i = 0; i < count_; ++i) {
+      const int e = (hint + i) % count_;
+      const Edge& edge = edges_[static_cast<std::size_t>(e)];
+      const cv::Point2d to_p = cv::Point2d(p) - edge.origin;
+      const double t = std::clamp(to_p.dot(edge.direction) * edge.inverse_length2, 0.0, 1.0);
+      const cv::Point2d off = to_p - t * edge.direction;
+      const double d2 = off.dot(off);
+      if (d2 <= max_distance2) {
+        hint = e;
+        return d2;
+      }
+      best = std::min(best, d2);
+    }
+    return best;
+  }
+  bool empty() const { return count_ == 0; }
+
+ private:
+  struct Edge {
+    cv::Point2d origin;
+    cv::Point2d direction;
+    double inverse_length2 = 0;
+  };
+  std::array<Edge, 16> edges_;
+  int count_ = 0;
+  double length_ = 0;
+};
+
+// A light occluder over part of a classic border cuts its black ring: the boundary then runs in
+// through the gap and round the inside, and encloses only the dark pixels, far too little for the
+// solidity test. The boundary's points on its outline (extreme_octagon_area2) with that one detour
+// replaced by its chord across the gap enclose the square again. `bridged` gets them when the
+// boundary leaves its outline in one place only (detours of fewer than kMinDetourPoints points are
+// noise and nicks) and the chord is at most kMaxGapFraction of the outline's length; false
+// otherwise. Letters, grids and other clutter leave their outline in several places, or far, or
+// enclose little even bridged.
+constexpr double kOutlineDistancePx = 2.0;
+constexpr std::size_t kMinDetourPoints = 3;
+constexpr double kMaxGapFraction = 0.125;
+
+bool bridge_ring_gap(std::span<const cv::Point> contour, std::span<const cv::Point> outline_points,
+                     std::vector<cv::Point>& bridged) {
+  const Outline outline(outline_points);
+  if (outline.empty()) return false;
+  const double max_distance2 = kOutlineDistancePx * kOutlineDistancePx;
+  const double max_gap2 = std::pow(kMaxGapFraction * outline.length(), 2);
+  // The boundary starts at its first pixel in raster order, an extreme point on the outline.
+  int hint = 0;
+  if (outline.distance2(contour.front(), max_distance2, hint) > max_distance2) return false;
+  bridged.clear();
+  int detours = 0;
+  std::size_t off_run = 0;
+  cv::Point last_on = contour.front();
+  for (std::size_t i = 0; i < contour.size(); ++i) {
+    const cv::Point& p = contour[i];
+    const double d2 = outline.distance2(p, max_distance2, hint);
+    if (d2 > max_distance2) {
+      // Boundary points are at most sqrt(2) px apart: the next ones stay off the outline until
+      // they can have covered the distance.
+      const std::size_t skip =
+          static_cast<std::size_t>((std::sqrt(d2) - kOutlineDistancePx) / std::numbers::sqrt2);
+      const std::size_t next = std::min(contour.size(), i + 1 + skip);
+      off_run += next - i;
+      i = next - 1;
+      continue;
+    }
+    if (off_run >= kMinDetourPoints) {
+      const cv::Point2d gap = p - last_on;
+      if (++detours > 1 || gap.dot(gap) > max_gap2) return false;
+    }
+    off_run = 0;
+    last_on = p;
+    bridged.push_back(p);
+  }
+  // A detour running on to the end closes at the first point.
+  if (off_run >= kMinDetourPoints) {
+    const cv::Point2d gap = contour.front() - last_on;
+    if (++detours > 1 || gap.dot(gap) > max_gap2) return false;
+  }
+  return detours == 1;
 }
 
 }  // namespace
@@ -63,6 +192,7 @@ std::vector<QuadCandidate> find_quad_candidates(const cv::Mat& gray, const QuadS
   const double max_perimeter = 2.0 * (gray.cols + gray.rows);
   std::vector<QuadCandidate> candidates;
   std::vector<cv::Point> contour;
+  std::vector<cv::Point> bridged;
   std::vector<int> hull;
   std::vector<cv::Point> hull_points;
   for (const Blob& blob : segmentation.blobs()) {
@@ -86,14 +216,27 @@ std::vector<QuadCandidate> find_quad_candidates(const cv::Mat& gray, const QuadS
       if (max_area < kMinSolidity * (hexagon_area + 0.5 * min_perimeter)) continue;
     }
     segmentation.trace_boundary(blob, contour);
-    const double perimeter = static_cast<double>(contour.size());
+    double perimeter = static_cast<double>(contour.size());
     if (perimeter < 4 * min_side - 4 || perimeter > max_perimeter) continue;
     // The traced boundary runs along pixel centres, so its area misses about half a pixel all
     // round; add it back before comparing with the hull.
-    const double area = 0.5 * static_cast<double>(area2(contour)) + 0.5 * perimeter;
-    if (area < 0.25 * box_area) continue;
-    const double octagon_area = 0.5 * static_cast<double>(extreme_octagon_area2(contour));
-    if (area < kMinSolidity * (octagon_area + 0.5 * perimeter)) continue;
+    double area = 0.5 * static_cast<double>(area2(contour)) + 0.5 * perimeter;
+    if (area < 0.25 * box_area && !is_outer) continue;
+    std::array<cv::Point, 16> outline;
+    const double octagon_area = 0.5 * static_cast<double>(extreme_octagon_area2(contour, outline));
+    bool gap_bridged = false;
+    if (area < 0.25 * box_area || area < kMinSolidity * (octagon_area + 0.5 * perimeter)) {
+      if (!is_outer || std::min(box_width, box_height) < kMinBridgedBoxPx ||
+          area < kMinCutRingSolidity * (octagon_area + 0.5 * perimeter) ||
+          !bridge_ring_gap(contour, outline, bridged)) {
+        continue;
+      }
+      contour.swap(bridged);
+      gap_bridged = true;
+      perimeter = static_cast<double>(contour.size());
+      area = 0.5 * static_cast<double>(area2(contour)) + 0.5 * perimeter;
+      if (area < kMinSolidity * (octagon_area + 0.5 * perimeter)) continue;
+    }
     cv::convexHull(contour, hull, false, false);
     hull_points.clear();
     for (int i : hull) hull_points.push_back(contour[static_cast<std::size_t>(i)]);
@@ -101,9 +244,18 @@ std::vector<QuadCandidate> find_quad_candidates(const cv::Mat& gray, const QuadS
     if (area < kMinSolidity * hull_area) continue;
 
     std::optional<Quad> quad = fit_quad(contour, hull, std::max(2.0, min_side - 1));
+    // A gap at a corner may leave the boundary solid enough with its detour through the inside,
+    // yet too long beside a side's own points for that side's line: the bridged boundary has none.
+    if (!quad && is_outer && !gap_bridged && std::min(box_width, box_height) >= kMinBridgedBoxPx &&
+        bridge_ring_gap(contour, outline, bridged)) {
+      cv::convexHull(bridged, hull, false, false);
+      quad = fit_quad(bridged, hull, std::max(2.0, min_side - 1));
+      gap_bridged = true;
+    }
     if (!quad) continue;
     QuadCandidate candidate;
     candidate.dark_inside = is_outer;
+    candidate.gap_bridged = gap_bridged;
     // The boundary pixels are the dark ones: the edge lies half a pixel further toward the light
     // side (outward for a dark square, inward for a light hole).
     const Eigen::Vector2d centre = 0.25 * ((*quad)[0] + (*quad)[1] + (*quad)[2] + (*quad)[3]);

@@ -16,6 +16,11 @@ struct QuadCandidate {
   // true: a dark square on light (a classic border's outside edge); false: a light square inside
   // a dark ring (a reversed border's inner edge).
   bool dark_inside = true;
+  // true: the dark blob's boundary left its outline through one gap, as where a light occluder
+  // cuts a classic border's black ring, and the quad was fitted to the boundary bridged across
+  // it. Such a quad is a weaker sign of a marker than a closed boundary, and an occluder over the
+  // border leaves the data cells as printed, so the detector accepts no corrected bits on it.
+  bool gap_bridged = false;
 };
 
 struct QuadSearch {
@@ -29,7 +34,10 @@ struct QuadSearch {
 // The quads of `gray` (the searched, possibly decimated, image), in a deterministic order (that of
 // cv::findContours(RETR_CCOMP), which this once used). The dark mask is labelled into blobs
 // (blob_segmentation.h); most are rejected from their box, row spans and extreme points alone,
-// the rest by size and convexity of their traced boundary, before any line fitting.
+// the rest by size and convexity of their traced boundary, before any line fitting. A dark blob of
+// 24 px or more whose boundary is not convex enough, or gives no quad, but leaves its outline
+// through one gap of at most an eighth of its length (a light occluder cutting a marker's black
+// ring) is fitted again with that detour bridged (QuadCandidate::gap_bridged).
 std::vector<QuadCandidate> find_quad_candidates(const cv::Mat& gray, const QuadSearch& search);
 
 }  // namespace waymark::internal

@@ -17,6 +17,12 @@ constexpr int kMaxHullVertices = 14;
 constexpr double kInlierDistancePx = 1.0;
 // A side's line must be supported by this fraction of its run (the rest may be occluder).
 constexpr double kMinInlierFraction = 0.4;
+// A side's line is the one with the most support unless another's points score this much more
+// by closeness (robust_side_line), on runs of at least kMinCloserRunPoints points: on shorter ones
+// the pixel grid alone spreads the points over the inlier band and closeness says little (from 20
+// points it turned a letter and a stroke of 10-30 px of the natural images into markers).
+constexpr double kCloserScoreRatio = 1.05;
+constexpr int kMinCloserRunPoints = 32;
 
 Eigen::Vector2d to_vec(const cv::Point& p) { return Eigen::Vector2d(p.x, p.y); }
 
@@ -88,21 +94,44 @@ std::optional<Line2> robust_side_line(const std::vector<Eigen::Vector2d>& run) {
   // bitten third of the run at either end or in the middle still leaves one clean pair.
   static constexpr double kFractions[][2] = {{0.15, 0.85}, {0.05, 0.5}, {0.5, 0.95}, {0.3, 0.7},
                                              {0.05, 0.3},  {0.7, 0.95}, {0.2, 0.45}, {0.55, 0.8}};
+  // The line with the most points within reach, unless another has points clearly closer to it
+  // (each point within reach scoring 1 - (d / kInlierDistancePx)^2): a line slanting from the
+  // side onto an occluder's edge can be within reach of as many points as the side's own line,
+  // but close to few of them. Between lines that both follow the side, the count decides.
   int best_support = -1;
+  double best_support_score = 0;
   Line2 best_line;
+  int closest_support = -1;
+  double closest_score = -1;
+  Line2 closest_line;
   for (const auto& f : kFractions) {
     const Eigen::Vector2d& a = run[static_cast<std::size_t>(f[0] * (n - 1))];
     const Eigen::Vector2d& b = run[static_cast<std::size_t>(f[1] * (n - 1))];
     if ((b - a).squaredNorm() < 4.0) continue;
     const Line2 line = Line2::through(a, b);
     int support = 0;
+    double score = 0;
     for (const Eigen::Vector2d& p : run) {
-      if (std::abs(line.signed_distance(p)) <= kInlierDistancePx) ++support;
+      const double d = std::abs(line.signed_distance(p)) / kInlierDistancePx;
+      if (d <= 1) {
+        ++support;
+        score += 1 - d * d;
+      }
     }
     if (support > best_support) {
       best_support = support;
+      best_support_score = score;
       best_line = line;
     }
+    if (score > closest_score) {
+      closest_score = score;
+      closest_support = support;
+      closest_line = line;
+    }
+  }
+  if (n >= kMinCloserRunPoints && closest_score > kCloserScoreRatio * best_support_score) {
+    best_support = closest_support;
+    best_line = closest_line;
   }
   if (best_support < std::max(3, static_cast<int>(kMinInlierFraction * n))) return std::nullopt;
   Line2 line = best_line;

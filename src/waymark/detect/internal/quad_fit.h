@@ -18,11 +18,13 @@ using Quad = std::array<Eigen::Vector2d, 4>;
 // is `hull`: indices into `contour`, as cv::convexHull(contour, hull, false, false) gives them
 // (the caller has them already from its solidity test). The boundary is cut into four runs at the
 // corners of the largest quadrilateral inscribed in that hull; each run's line is found robustly
-// (the candidate line through two of the run's points with the most points within ~1 px wins,
-// then a least-squares refit on those), which ignores the part of a side bitten by an occluder or
-// bulged by a dark blob touching it; neighbouring lines are intersected. The corners come clockwise
-// on screen (y down), starting anywhere. nullopt when the shape is no convex quad with sides of at
-// least `min_side_px`.
+// (of the candidate lines through two of the run's points, the one with the most points within
+// 1 px wins, unless on a run of 32 points or more another's points lie clearly closer to it, each
+// point within 1 px scoring 1 - d^2, by 5 %; then a least-squares refit on those), which ignores
+// the part of a side bitten by an occluder or bulged by a dark blob touching it (at a corner a
+// line slanting onto the blob's edge can reach as many points as the side's own line);
+// neighbouring lines are intersected. The corners come clockwise on screen (y down), starting
+// anywhere. nullopt when the shape is no convex quad with sides of at least `min_side_px`.
 std::optional<Quad> fit_quad(std::span<const cv::Point> contour, std::span<const int> hull,
                              double min_side_px);
 
