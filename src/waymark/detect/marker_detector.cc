@@ -24,9 +24,10 @@ namespace {
 using internal::Quad;
 
 // Decoded markers whose printed square is smaller than this (px) get their grid fitted to the
-// whole pattern (pattern_refinement.h). Above it the border's sides are long and their profiles
-// wide enough alone (bench/markers 20-30 px: 0.025 px), and the fit's cost grows with the area.
-constexpr double kPatternFitMaxSidePx = 20;
+// whole pattern (pattern_refinement.h). Up to there the interior edges add much to the border's
+// sides under blur, noise and low contrast (bench/markers varied, 20-120 px: corner RMSE 0.114 px
+// fitted under 20 px, 0.068 under 60, 0.069 at every size); above, the sides are long enough alone.
+constexpr double kPatternFitMaxSidePx = 60;
 // The pattern fit may move a corner by at most this fraction of a cell from the edge-refined one:
 // on 10-14 px markers the border's sides alone are sometimes off by 0.4-0.8 px (half a cell), which
 // the fit corrects; a whole cell is where a grid shifted by one cell could match.
@@ -158,11 +159,13 @@ struct MarkerDetector::Impl {
     search.min_side_px = std::max(4.0, options.min_side_px * smallest_border_ratio);
   }
 
-  std::optional<Found> read_quad(const cv::Mat& gray, const internal::QuadCandidate& quad) const;
+  std::optional<Found> read_quad(const cv::Mat& gray, const internal::QuadCandidate& quad,
+                                 double noise_grey) const;
 };
 
 std::optional<Found> MarkerDetector::Impl::read_quad(const cv::Mat& gray,
-                                                     const internal::QuadCandidate& quad) const {
+                                                     const internal::QuadCandidate& quad,
+                                                     double noise_grey) const {
   const internal::DecodeLimits limits{options.max_border_error_fraction,
                                       0.5 * options.min_contrast_grey};
   std::optional<Found> best;
@@ -178,7 +181,7 @@ std::optional<Found> MarkerDetector::Impl::read_quad(const cv::Mat& gray,
           internal::refine_quad(gray, corners, quad.dark_inside, layout.border_side, max_shift_px);
       if (refined) {
         corners = *refined;
-      } else if (options.refine_small_from_pattern &&
+      } else if (options.refine_from_pattern &&
                  mean_side(corners) / layout.border_side < kTinyBorderCellPx) {
         unrefined = true;
       } else {
@@ -207,10 +210,10 @@ std::optional<Found> MarkerDetector::Impl::read_quad(const cv::Mat& gray,
       }
       Homography fitted = *grid_to_image;
       bool pattern_fitted = false;
-      if (options.refine_corners && options.refine_small_from_pattern &&
+      if (options.refine_corners && options.refine_from_pattern &&
           mean_side(corners) * layout.cells / layout.border_side < kPatternFitMaxSidePx) {
         const std::optional<internal::PatternFit> fit = internal::refine_pattern(
-            gray, *grid_to_image, family, sampled_code, kPatternFitMaxShiftCells);
+            gray, *grid_to_image, family, sampled_code, kPatternFitMaxShiftCells, noise_grey);
         if (fit) {
           fitted = fit->grid_to_image;
           pattern_fitted = true;
@@ -251,9 +254,14 @@ std::vector<MarkerDetection> MarkerDetector::detect(const GrayImageView& image) 
     const int d = impl_->options.decimation;
     cv::resize(gray, searched, cv::Size(gray.cols / d, gray.rows / d), 0, 0, cv::INTER_AREA);
   }
+  // The image's noise, full resolution: the pattern fit's residual is judged against it
+  // (pattern_refinement.h).
+  const double noise_grey = internal::estimate_noise_grey(gray);
   if (impl_->options.adapt_to_noise) {
-    const double sigma_px = internal::search_smoothing_sigma_px(
-        internal::estimate_noise_grey(searched), impl_->options.min_contrast_grey);
+    const double searched_noise_grey =
+        impl_->options.decimation > 1 ? internal::estimate_noise_grey(searched) : noise_grey;
+    const double sigma_px =
+        internal::search_smoothing_sigma_px(searched_noise_grey, impl_->options.min_contrast_grey);
     if (sigma_px > 0) {
       cv::Mat smoothed;
       cv::GaussianBlur(searched, smoothed, cv::Size(), sigma_px, sigma_px, cv::BORDER_REPLICATE);
@@ -266,7 +274,7 @@ std::vector<MarkerDetection> MarkerDetector::detect(const GrayImageView& image) 
   std::vector<std::optional<Found>> results(candidates.size());
   auto work = [&](std::size_t first, std::size_t step) {
     for (std::size_t i = first; i < candidates.size(); i += step) {
-      results[i] = impl_->read_quad(gray, candidates[i]);
+      results[i] = impl_->read_quad(gray, candidates[i], noise_grey);
     }
   };
   const std::size_t threads =

@@ -69,21 +69,25 @@ struct MarkerDetectorOptions {
   // at the segmentation's accuracy (about half a searched pixel): only for a quick look.
   // Default true.
   bool refine_corners = true;
-  // Small markers' corners from their whole pattern (with refine_corners): a marker whose printed
-  // square is under 20 px, once decoded, has its grid fitted to the image by least squares over
-  // every cell edge it shows (the known cells blurred by a fitted Gaussian, light and dark levels
-  // as planes), where the border's four sides alone give few samples pulled by the neighbouring
-  // cell edges. The fit is kept only when it converges, lowers the residual, explains the pixels
-  // and moves no corner by more than 0.6 cell; otherwise the border's corners stay. A marker whose
-  // border cells are under 2 px, where the side refinement can fail, is then also read from the
-  // segmentation's corners and kept only if the fit succeeds (10-14 px recall: 91 / 90 / 94 ->
-  // 94 / 94 / 95 %).
-  // bench/markers (seed 20261214, 640x480 / 1280x720 / 1920x1080): corner RMSE at 10-14 px
+  // Corners from the marker's whole pattern (with refine_corners): a marker whose printed square
+  // is under 60 px, once decoded, has its grid fitted to the image by least squares over every
+  // cell edge it shows (the known cells blurred by a fitted Gaussian, light and dark levels as
+  // planes), where the border's four sides alone give few samples pulled by the neighbouring cell
+  // edges, by blur, noise and JPEG. The fit is kept only when it converges, lowers the residual,
+  // explains the pixels down to about the image's noise and moves no corner by more than 0.6
+  // cell; otherwise the border's corners stay (as under motion blur, which its model does not
+  // explain). A marker whose border cells are under 2 px, where the side refinement can fail, is
+  // then also read from the segmentation's corners and kept only if the fit succeeds (10-14 px
+  // recall: 91 / 90 / 94 -> 94 / 94 / 95 %).
+  // bench/markers (seed 20261214, 640x480 / 1280x720 / 1920x1080), corner RMSE: at 10-14 px
   // 0.18 / 0.18 / 0.21 -> 0.021 / 0.020 / 0.020 px, at 14-20 px 0.094 / 0.085 / 0.092 -> 0.020 /
-  // 0.017 / 0.018 px. Cost: about 0.4 M instructions per such marker, +30 % instructions per frame
-  // at 640x480 with 8 markers of 10-20 px, nothing for larger markers. false = the border's sides
-  // only, for speed on many small markers. Default true.
-  bool refine_small_from_pattern = true;
+  // 0.017 / 0.018 px, at 20-30 px 0.023 / 0.022 / 0.027 -> 0.013 / 0.015 / 0.013 px; varied
+  // conditions (1280x720, 20-120 px: fitted under 20 px only 0.114) 0.068 px, Gaussian blur
+  // sigma 1.5 px 0.031 -> 0.023 px. Cost: 0.2-0.4 M instructions per marker (a bounded sample of
+  // its pixels): +16 % instructions per frame at 640x480 with 6 markers of 20-30 px, +24 % at
+  // 1280x720 with 24 of 20-50 px. false = the border's sides only, for speed on many markers.
+  // Default true.
+  bool refine_from_pattern = true;
 
   void validate() const;
 };

@@ -58,7 +58,7 @@ TEST(MarkerDetectorRendered, SmallMarkers) {
 }
 
 // Under 20 px the corners come from a fit of the whole decoded pattern, every cell edge of it
-// (MarkerDetectorOptions::refine_small_from_pattern); the border's four sides alone give 0.08 px
+// (MarkerDetectorOptions::refine_from_pattern); the border's four sides alone give 0.08 px
 // at 14-20 px and 0.17 px at 10-14 px here.
 TEST(MarkerDetectorRendered, SmallMarkersHaveCornersFromTheirWholePattern) {
   MarkerViewSpec spec = four_markers();
@@ -82,6 +82,18 @@ TEST(MarkerDetectorRendered, TinyMarkersAreReadFromTheSegmentationAndFittedToThe
   spec.min_side_px = 10;
   spec.max_side_px = 12;
   expect_score("10-12 px", score_views(spec, kViews, 341), 0.82, 0.04);
+}
+
+// Up to 60 px the pattern fit also corrects the border's sides where blur, noise, JPEG and low
+// contrast leave them a tenth of a pixel off; it is refused where its model is wrong (motion blur,
+// a highlight), and the sides stay.
+TEST(MarkerDetectorRendered, VariedConditionsUpTo60PxHaveCornersFromTheirWholePattern) {
+  MarkerViewSpec spec = four_markers();
+  spec.conditions = MarkerViewSpec::Conditions::kVaried;
+  spec.min_side_px = 20;
+  spec.max_side_px = 60;
+  spec.max_tilt_deg = 60;
+  expect_score("varied, 20-60 px", score_views(spec, 2 * kViews, 1201), 0.8, 0.125);
 }
 
 TEST(MarkerDetectorRendered, NoiseAndUnevenLight) {

@@ -59,7 +59,10 @@ TEST(MarkerDetectorRotation, QuarterTurnsPermuteCornersConsistently) {
       ASSERT_NE(after, nullptr) << before.family->name() << " id " << before.id << " lost";
       for (int k = 0; k < 4; ++k) {
         const Eigen::Vector2d expected = turn.map(before.corners_px[k], gray.cols, gray.rows);
-        EXPECT_LT((after->corners_px[k] - expected).norm(), 0.05)
+        // The same corner to within the corners' own accuracy: the pattern fit samples a skewed
+        // lattice of the pixels (pattern_refinement.cc), which a quarter turn does not map onto
+        // itself, and moves the fitted corners of 30-60 px markers by up to 0.06 px.
+        EXPECT_LT((after->corners_px[k] - expected).norm(), 0.1)
             << before.family->name() << " id " << before.id << " corner " << k;
       }
     }

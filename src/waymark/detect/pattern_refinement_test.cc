@@ -49,7 +49,7 @@ struct Outcome {
 
 // Each marker of `views` views fitted from its true corners moved by up to `offset_px` each way
 // (uniform, seeded); the truth's grid orientation is the printed one, so the sampled code is the
-// id's own code.
+// id's own code. The fit is told the noise the views were rendered with.
 Outcome fit_views(const MarkerViewSpec& spec, int views, std::uint64_t seed, double offset_px) {
   std::mt19937 rng(static_cast<std::uint32_t>(seed));
   std::uniform_real_distribution<double> offset(-offset_px, offset_px);
@@ -66,7 +66,7 @@ Outcome fit_views(const MarkerViewSpec& spec, int views, std::uint64_t seed, dou
       }
       const std::optional<PatternFit> fit =
           refine_pattern(view.rendered.gray, grid_to_image(start, cells), *truth.family,
-                         truth.family->code(truth.id), 0.3);
+                         truth.family->code(truth.id), 0.3, spec.stressors.noise_sigma_grey);
       if (!fit) continue;
       ++outcome.fitted;
       outcome.sigma_sum_px += fit->blur_sigma_px;
@@ -132,6 +132,33 @@ TEST(PatternRefinement, MeasuresTheBlur) {
   EXPECT_NEAR(outcome.mean_sigma_px(), 1.04, 0.06);
 }
 
+TEST(PatternRefinement, LargerMarkersBlurredMoreStartFromTheirBlur) {
+  // From a start at a sharp lens's sigma (0.4 px) such fits often stall with the blur half way
+  // (17 of 24 fitted here, corner RMSE 0.042 px).
+  MarkerViewSpec spec = small_markers();
+  spec.markers_per_image = 3;
+  spec.min_side_px = 40;
+  spec.max_side_px = 60;
+  spec.stressors.gaussian_blur_sigma_px = 1.5;
+  const Outcome outcome = fit_views(spec, 8, 35, 0.1);
+  EXPECT_GE(outcome.fitted, outcome.markers * 9 / 10);
+  EXPECT_LT(outcome.fitted_rmse_px(), 0.036);
+  // sqrt(1.5^2 + 1/12) = 1.53 px.
+  EXPECT_NEAR(outcome.mean_sigma_px(), 1.53, 0.05);
+}
+
+TEST(PatternRefinement, RefusesAMotionBlurItsModelCannotExplain) {
+  // A 6 px box along one direction leaves residuals far above the noise: the grid such a fit
+  // finds is pulled, and the caller keeps its edge-refined start instead.
+  MarkerViewSpec spec = small_markers();
+  spec.markers_per_image = 3;
+  spec.min_side_px = 40;
+  spec.max_side_px = 60;
+  spec.stressors.motion_blur_px = 6;
+  const Outcome outcome = fit_views(spec, 4, 36, 0.25);
+  EXPECT_LE(outcome.fitted, outcome.markers / 4);
+}
+
 TEST(PatternRefinement, RefusesToMoveACornerFurtherThanAllowed) {
   // Started half a cell off, the fit finds the grid but would move the corners too far.
   MarkerViewSpec spec = small_markers();
@@ -145,7 +172,7 @@ TEST(PatternRefinement, RefusesToMoveACornerFurtherThanAllowed) {
     const Eigen::Vector2d half_cell = 0.5 * (start[1] - start[0]) / cells;
     for (Eigen::Vector2d& c : start) c += half_cell;
     EXPECT_FALSE(refine_pattern(view.rendered.gray, grid_to_image(start, cells), *truth.family,
-                                truth.family->code(truth.id), 0.3)
+                                truth.family->code(truth.id), 0.3, spec.stressors.noise_sigma_grey)
                      .has_value());
   }
 }
@@ -157,9 +184,9 @@ TEST(PatternRefinement, FindsNothingToFitOnAFlatImage) {
   const MarkerFamily& family = marker_family("apriltag_36h11");
   const Corners start = {Eigen::Vector2d(60, 40), Eigen::Vector2d(76, 40), Eigen::Vector2d(76, 56),
                          Eigen::Vector2d(60, 56)};
-  EXPECT_FALSE(
-      refine_pattern(flat, grid_to_image(start, family.grid_cells()), family, family.code(0), 0.3)
-          .has_value());
+  EXPECT_FALSE(refine_pattern(flat, grid_to_image(start, family.grid_cells()), family,
+                              family.code(0), 0.3, 2)
+                   .has_value());
 }
 
 }  // namespace

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <limits>
 #include <vector>
 
 #include <Eigen/Cholesky>
@@ -15,19 +16,32 @@ namespace {
 // directions). A sharp edge seen through a pixel and a moderate blur are mostly spent within it;
 // further pixels only hold the levels, which the pixels on either side of each edge already give.
 constexpr double kEdgeReachPx = 1.0;
-// Markers of this printed side (px) and more are fitted on every other pixel: half of them give
-// most of the accuracy (corner RMSE at 14-20 px, noise sigma 1.5 grey: 0.014 -> 0.017 px) at half
-// the cost. Below, too few pixels remain for some markers (the detector's corner RMSE at 10-12
-// px: 0.020 px, 0.046 subsampled from 11 px on, 0.048 subsampled throughout).
+// Markers of this printed side (px) and more are fitted on at most every other pixel: half of them
+// give most of the accuracy (corner RMSE at 14-20 px, noise sigma 1.5 grey: 0.014 -> 0.017 px) at
+// half the cost. Below, too few pixels remain for some markers (the detector's corner RMSE at
+// 10-12 px: 0.020 px, 0.046 subsampled from 11 px on, 0.048 subsampled throughout).
 constexpr double kSubsampleFromSidePx = 12;
+// Above that, a regular lattice of the pixels keeps about this many: the fit's cost then no longer
+// grows with the marker's area, and a few hundred pixels spread over every edge still pin the grid
+// down better than the border's sides alone.
+constexpr double kPixelBudget = 240;
 // The fit reaches this far (cells) into the outermost known cells (the quiet ring, or the grid's
 // outer ring where no quiet ring is known): beyond, the unknown background would leak in.
 constexpr double kDomainInsetCells = 0.5;
-// Blur sigma (px): the start (a sharp lens plus the pixel's area, whose variance is 1/12 px^2 in
-// every direction) and the range it may take.
-constexpr double kStartSigmaPx = 0.4;
+// Blur sigma (px): the range it may take, and the round values the start is chosen from (by the
+// residual at the start geometry, on one in kStartSearchPixelStep of the fitted pixels; a sharp
+// lens plus the pixel's area, whose variance is 1/12 px^2, gives 0.4). From a sigma far too small
+// the geometry's steps stop while the blur still moves, and the grid settles where its edges fit
+// the wrong blur (bench/markers blur_gaussian_1.5, 40-80 px: corner RMSE 0.030 px from 0.4, 0.023
+// from the chosen start).
 constexpr double kMinSigmaPx = 0.15;
 constexpr double kMaxSigmaPx = 2.5;
+constexpr std::array<double, 4> kStartSigmasPx = {0.4, 0.8, 1.3, 1.9};
+constexpr std::size_t kStartSearchPixelStep = 8;
+// Markers smaller than this (px) start at 0.4 px without the search, which costs about as much as a
+// step: on their cells (under 2.5 px) the fit from there lands as well (bench/markers 10-20 px: the
+// same corner RMSE).
+constexpr double kBlurSearchFromSidePx = 20;
 // Model evaluations after the first (each about 1 us per 40 pixels), and Levenberg-Marquardt
 // damping. From the edge-refined start a fit converges after 1..3 evaluated steps (most often 1,
 // then a small step taken unevaluated, see kConvergedPx).
@@ -45,6 +59,15 @@ constexpr double kMinHuberGrey = 3.0;
 // The fitted model must explain the pixels to this fraction of the marker's contrast (root mean
 // square): a pattern that fits worse is not what the image shows there.
 constexpr double kMaxRelativeRms = 0.2;
+// And to this many times the image's noise plus this fraction of the contrast: a residual far
+// above the noise is the model's own mismatch, and where the model is wrong the grid it fits is
+// pulled. Motion blur is one (a box along the motion, which a Gaussian of the same variance fits
+// with a residual of 5-8 % of the contrast: bench/markers blur_motion_5, corner RMSE 0.022 px
+// from the side lines, 0.08 fitted), a specular highlight over the marker another; noise, JPEG
+// and low contrast are not, and their markers are fitted (bench/markers varied: corner RMSE 0.114
+// px fitted under 20 px only, 0.068 fitted up to 60 px).
+constexpr double kMaxNoiseRms = 3.0;
+constexpr double kModelRelativeRms = 0.02;
 // Fewer pixels than this cannot pin the 11 parameters and the planes down.
 constexpr std::size_t kMinPixels = 40;
 
@@ -200,9 +223,17 @@ class Pattern {
         white_[index(x, y)] = known_white[static_cast<std::size_t>(ky * known + kx)];
       }
     }
+    for (int y = lo_; y < hi_; ++y) {
+      for (int x = lo_; x < hi_; ++x) {
+        if (x + 1 < hi_ && white(x, y) != white(x + 1, y)) ++edge_cells_;
+        if (y + 1 < hi_ && white(x, y) != white(x, y + 1)) ++edge_cells_;
+      }
+    }
   }
   int lo() const { return lo_; }
   int hi() const { return hi_; }
+  // The length of the edges between known cells of two colours, in cell sides.
+  int edge_cells() const { return edge_cells_; }
   // Cells within kPad of the known ones only.
   double white(int x, int y) const { return white_[index(x, y)]; }
   // Row y from cell x on: white(x + i, y) = row(x, y)[i].
@@ -220,6 +251,7 @@ class Pattern {
   int hi_ = 0;
   int stride_ = 0;
   std::vector<double> white_;
+  int edge_cells_ = 0;
 };
 
 // The model's geometric part at one pixel: the blurred coverage, its derivatives in the grid
@@ -427,6 +459,33 @@ std::array<Eigen::Vector2d, 4> printed_corners(const Eigen::Matrix3d& grid_to_im
   return corners;
 }
 
+// The start's blur: of kStartSigmasPx, the one whose plain least-squares residual is smallest at
+// the start geometry, on one in kStartSearchPixelStep of the pixels.
+double start_blur_sigma_px(const Pattern& pattern, int cells, const std::vector<Pixel>& pixels,
+                           const Eigen::Matrix3d& image_to_grid) {
+  std::vector<Pixel> sparse;
+  for (std::size_t n = 0; n < pixels.size(); n += kStartSearchPixelStep) {
+    sparse.push_back(pixels[n]);
+  }
+  const Fit search(pattern, cells, std::move(sparse));
+  std::vector<Shade> shades;
+  Light light;
+  double best_sigma_px = kStartSigmasPx[0];
+  double best = std::numeric_limits<double>::infinity();
+  for (const double sigma_px : kStartSigmasPx) {
+    double squared_sum = 0;
+    if (!search.shade(image_to_grid, sigma_px, shades) || !search.solve_light(shades, light)) {
+      continue;
+    }
+    search.cost(shades, light, squared_sum);
+    if (squared_sum < best) {
+      best = squared_sum;
+      best_sigma_px = sigma_px;
+    }
+  }
+  return best_sigma_px;
+}
+
 double max_distance(const std::array<Eigen::Vector2d, 4>& a,
                     const std::array<Eigen::Vector2d, 4>& b) {
   double d = 0;
@@ -438,7 +497,7 @@ double max_distance(const std::array<Eigen::Vector2d, 4>& a,
 
 std::optional<PatternFit> refine_pattern(const cv::Mat& gray, const Homography& grid_to_image,
                                          const MarkerFamily& family, std::uint64_t sampled_code,
-                                         double max_corner_shift_cells) {
+                                         double max_corner_shift_cells, double noise_grey) {
   const int cells = family.grid_cells();
   const Pattern pattern(family, sampled_code);
   const Eigen::Matrix3d start_image_to_grid = grid_to_image.matrix().inverse();
@@ -476,12 +535,21 @@ std::optional<PatternFit> refine_pattern(const cv::Mat& gray, const Homography& 
   const int x1 = std::min(gray.cols - 1, static_cast<int>(std::ceil(max_x)));
   const int y1 = std::min(gray.rows - 1, static_cast<int>(std::ceil(max_y)));
   const double reach_cells = kEdgeReachPx / cell_px;
-  const int pixel_step = side_px >= kSubsampleFromSidePx ? 2 : 1;
+  // One pixel in `pixel_step`, those with (x + skew * y) a multiple of it: a lattice whose nearest
+  // points are about sqrt(pixel_step) apart every way, with a point in every row and column
+  // (every other pixel is a checkerboard's black squares), since neighbouring pixels on an edge
+  // see nearly the same part of it. The pixels near an edge are a band 2 * kEdgeReachPx wide along
+  // every edge of the pattern. (A lattice that a quarter turn maps onto itself would make the fit
+  // turn exactly with the image, but such lattices have 1, 2, 5, 10 .. pixels per point: for the
+  // same accuracy on 20-60 px markers they cost 20-40 % more per frame.)
+  const double band_pixels = 2 * kEdgeReachPx * pattern.edge_cells() * cell_px;
+  const int pixel_step = side_px < kSubsampleFromSidePx
+                             ? 1
+                             : std::max(2, static_cast<int>(std::ceil(band_pixels / kPixelBudget)));
+  const int skew = static_cast<int>(std::lround(std::sqrt(pixel_step)));
   for (int y = y0; y <= y1; ++y) {
     const std::uint8_t* row = gray.ptr<std::uint8_t>(y);
-    // On markers of kSubsampleFromSidePx and more, every other pixel, as the black squares of a
-    // checkerboard: neighbouring pixels on an edge see nearly the same part of it.
-    const int first_x = pixel_step == 2 ? x0 + ((x0 + y) & 1) : x0;
+    const int first_x = x0 + (pixel_step - (x0 + skew * y) % pixel_step) % pixel_step;
     for (int x = first_x; x <= x1; x += pixel_step) {
       const Eigen::Vector3d h = start_image_to_grid * Eigen::Vector3d(x, y, 1.0);
       const double ux = h.x() / h.z();
@@ -504,13 +572,17 @@ std::optional<PatternFit> refine_pattern(const cv::Mat& gray, const Homography& 
     }
   }
   if (pixels.size() < kMinPixels) return std::nullopt;
+  const double start_sigma_px =
+      side_px < kBlurSearchFromSidePx
+          ? kStartSigmasPx[0]
+          : start_blur_sigma_px(pattern, cells, pixels, start_image_to_grid);
   Fit fit(pattern, cells, std::move(pixels));
 
   // A pass at a geometry and blur: the shading, the planes it implies and the cost there (the
   // normal equations only where a step is taken from).
   struct Pass {
     Eigen::Matrix3d image_to_grid;
-    double sigma_px = kStartSigmaPx;
+    double sigma_px = 0;
     std::vector<Shade> shades;
     Light light;
     double cost = 0;
@@ -539,6 +611,7 @@ std::optional<PatternFit> refine_pattern(const cv::Mat& gray, const Homography& 
   };
   Pass current;
   current.image_to_grid = start_image_to_grid;
+  current.sigma_px = start_sigma_px;
   if (!run(current)) return std::nullopt;
   linearise(current);
   const double start_cost = current.cost;
@@ -584,7 +657,10 @@ std::optional<PatternFit> refine_pattern(const cv::Mat& gray, const Homography& 
   const Eigen::Matrix3d& image_to_grid = current.image_to_grid;
   const double squared_sum = current.squared_sum;
   const double rms_after = std::sqrt(squared_sum / fit.size());
-  if (rms_after > kMaxRelativeRms * std::abs(light(3))) return std::nullopt;
+  if (rms_after > kMaxRelativeRms * std::abs(light(3)) ||
+      rms_after > kMaxNoiseRms * noise_grey + kModelRelativeRms * std::abs(light(3))) {
+    return std::nullopt;
+  }
   const Eigen::Matrix3d refined = image_to_grid.inverse();
   const std::array<Eigen::Vector2d, 4> corners = printed_corners(refined, cells);
   if (max_distance(corners, start_corners) > max_corner_shift_cells * cell_px) return std::nullopt;

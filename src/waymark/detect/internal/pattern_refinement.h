@@ -37,15 +37,16 @@ struct PatternFit {
 // the marker. Levenberg-Marquardt over 11 parameters (8 of a homography update, the blur's
 // variance, the dark and contrast levels; the planes are solved linearly at every step), on the
 // pixels with cells of both colours within 1 px inside the known pattern (every other one, as a
-// checkerboard, on markers of 12 px and more), with Huber weights so that a few occluded pixels do
-// not pull the grid. The blur starts at sigma 0.4 px (a sharp lens): it finds sigma 1 px, but a
-// marker blurred more (sigma 1.5 px) does not converge in the few steps allowed and keeps its
-// start. `grid_to_image` is the start (the edge-refined border); nullopt unless the fit converges,
-// lowers the residual, explains the pixels to a fifth of the contrast (rms) and moves no
-// printed-square corner by more than `max_corner_shift_cells` of a cell: the caller then keeps its
-// start.
+// checkerboard, on markers of 12 px and more, and a sparser lattice of about 240 of them on larger
+// markers, so that the cost stays bounded), with Huber weights so that a few occluded pixels do
+// not pull the grid. The blur starts at whichever of a few round sigmas (0.4 .. 1.9 px) explains
+// the start best. `grid_to_image` is the start (the edge-refined border); nullopt unless the fit
+// converges, lowers the residual, explains the pixels to a fifth of the contrast and to 3 times
+// `noise_grey` (the image's noise sigma, grey levels) plus 2 % of the contrast (rms: beyond, the
+// model is wrong there, as under motion blur or a highlight), and moves no printed-square corner by
+// more than `max_corner_shift_cells` of a cell: the caller then keeps its start.
 std::optional<PatternFit> refine_pattern(const cv::Mat& gray, const Homography& grid_to_image,
                                          const MarkerFamily& family, std::uint64_t sampled_code,
-                                         double max_corner_shift_cells);
+                                         double max_corner_shift_cells, double noise_grey);
 
 }  // namespace waymark::internal
