@@ -10,7 +10,7 @@
 namespace waymark::internal {
 namespace {
 
-constexpr int kStridePx = 4;
+constexpr int kStridePx = 8;
 // |response| reaches 8 * 255; beyond this many grey levels a sample is an edge, not noise.
 constexpr int kMaxResponse = 1024;
 // Lower quartile of |x| for a zero-mean normal x, in units of its standard deviation.

@@ -7,7 +7,7 @@ namespace waymark::internal {
 
 // Standard deviation of the image's pixel noise, grey levels, estimated from the 3x3 second
 // difference [1 -2 1; -2 4 -2; 1 -2 1] (zero on any linear ramp; 6 sigma on white noise) at every
-// 4th pixel of every 4th row. The lower quartile of its magnitude is used, not the mean: edges and
+// 8th pixel of every 8th row. The lower quartile of its magnitude is used, not the mean: edges and
 // texture inflate the large responses, while a quarter of even a busy scene is smooth enough.
 // 0 for images smaller than 3 x 3.
 double estimate_noise_grey(const cv::Mat& gray);
