@@ -129,9 +129,9 @@ class MarkerDetector {
 // natural backgrounds, 10 frames per size bucket (printed-square side 10..300 px); detected
 // markers and median time per frame over the buckets.
 //   decimation  640x480               1280x720              1920x1080
-//   1           94-100 %, 1.5-2.4 ms  94-100 %, 2.4-3.9 ms  95-100 %, 5.6-6.5 ms
-//   2           0.9-1.3 ms            1.6-2.5 ms            3.0-4.2 ms
-//   4           0.4-0.8 ms            0.8-1.4 ms            2.7-3.7 ms
+//   1           94-100 %, 1.1-1.9 ms  94-100 %, 1.5-3.2 ms  95-100 %, 3.4-4.7 ms
+//   2           0.6-1.3 ms            1.1-2.3 ms            2.3-3.4 ms
+//   4           0.3-0.8 ms            0.5-1.3 ms            1.7-2.4 ms
 // Decimation 2 finds every marker from about 20 px (10-14 px: 9-22 %, 14-20 px: 66-78 %),
 // decimation 4 from about 60 px (30-60 px: 70-82 %, 20-30 px: 17-32 %).
 // Decimation loses the smallest markers first; corner accuracy is the same at every setting.
