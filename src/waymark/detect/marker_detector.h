@@ -83,10 +83,10 @@ struct MarkerDetectorOptions {
   // 0.18 / 0.18 / 0.21 -> 0.021 / 0.020 / 0.020 px, at 14-20 px 0.094 / 0.085 / 0.092 -> 0.020 /
   // 0.017 / 0.018 px, at 20-30 px 0.023 / 0.022 / 0.027 -> 0.013 / 0.015 / 0.013 px; varied
   // conditions (1280x720, 20-120 px: fitted under 20 px only 0.114) 0.068 px, Gaussian blur
-  // sigma 1.5 px 0.031 -> 0.023 px. Cost: 0.2-0.4 M instructions per marker (a bounded sample of
-  // its pixels): +16 % instructions per frame at 640x480 with 6 markers of 20-30 px, +24 % at
-  // 1280x720 with 24 of 20-50 px. false = the border's sides only, for speed on many markers.
-  // Default true.
+  // sigma 1.5 px 0.031 -> 0.024 px. Cost: about 0.5 M instructions per fitted marker of 20-60 px
+  // (a bounded sample of its pixels), 0.4 M under 20 px: about a quarter of the frame at 640x480
+  // with 6 markers of 20-30 px or at 1280x720 with 24 of 20-50 px. false = the border's sides only,
+  // for speed on many markers. Default true.
   bool refine_from_pattern = true;
 
   void validate() const;
