@@ -40,10 +40,13 @@ constexpr double kSmallCellSpacingPx = 0.5;
 constexpr double kSmallCellReachFraction = 0.6;
 constexpr double kSmallCellMinReachPx = 1.5;
 
-double median(std::vector<double> values) {
-  const std::size_t mid = values.size() / 2;
-  std::nth_element(values.begin(), values.begin() + static_cast<std::ptrdiff_t>(mid), values.end());
-  return values[mid];
+// The median of `values`, sorted partly in `scratch`.
+double median(const std::vector<double>& values, std::vector<double>& scratch) {
+  scratch.assign(values.begin(), values.end());
+  const std::size_t mid = scratch.size() / 2;
+  std::nth_element(scratch.begin(), scratch.begin() + static_cast<std::ptrdiff_t>(mid),
+                   scratch.end());
+  return scratch[mid];
 }
 
 // Levels are taken over a window of this many neighbouring profiles.
@@ -73,6 +76,26 @@ struct Profile {
   Eigen::Vector2d base;   // the point on the current side
   std::size_t first = 0;  // of its greys in the side's buffer, from the dark end to the light end,
                           // one per px
+};
+
+// measure_side()'s buffers, one set per thread, kept between calls: a side's dozen small vectors
+// allocated afresh cost about a fifth of its measurement.
+struct SideBuffers {
+  std::vector<double> greys;
+  std::vector<Profile> profiles;
+  std::vector<double> dark_ends;
+  std::vector<double> light_ends;
+  std::vector<double> widths;
+  std::vector<double> window_darks;
+  std::vector<double> window_lights;
+  std::vector<double> fine;
+  std::vector<std::vector<double>> small_profiles;
+  std::vector<double> small_darks;
+  std::vector<double> small_lights;
+  std::vector<Eigen::Vector2d> points;
+  std::vector<double> residuals;
+  std::vector<Eigen::Vector2d> inliers;
+  std::vector<double> sorted;  // median()'s
 };
 
 // The edge's offset from the middle of `greys` (spaced `spacing` px, half-width `reach` px) from
@@ -152,17 +175,20 @@ std::optional<Line2> measure_side(const cv::Mat& gray, const Eigen::Vector2d& a,
   const Eigen::Vector2d to_light = dark_inside ? outward : Eigen::Vector2d(-outward);
   const int count = profile_count(length);
 
+  thread_local SideBuffers buffers;
   // Every profile's greys in one buffer (a side has up to kMaxProfiles of them).
   const std::size_t samples = static_cast<std::size_t>(2 * reach_px + 1);
-  std::vector<double> grey_buffer;
-  grey_buffer.reserve(samples * static_cast<std::size_t>(count));
+  std::vector<double>& grey_buffer = buffers.greys;
+  grey_buffer.clear();
   auto greys_of = [&](const Profile& profile) {
     return std::span<const double>(grey_buffer).subspan(profile.first, samples);
   };
-  std::vector<Profile> profiles;
-  profiles.reserve(static_cast<std::size_t>(count));
-  std::vector<double> dark_ends;
-  std::vector<double> light_ends;
+  std::vector<Profile>& profiles = buffers.profiles;
+  profiles.clear();
+  std::vector<double>& dark_ends = buffers.dark_ends;
+  std::vector<double>& light_ends = buffers.light_ends;
+  dark_ends.clear();
+  light_ends.clear();
   for (int i = 0; i < count; ++i) {
     const double t = 0.1 + 0.8 * (i + 0.5) / count;
     Profile profile;
@@ -191,11 +217,11 @@ std::optional<Line2> measure_side(const cv::Mat& gray, const Eigen::Vector2d& a,
   // yet they follow a shadow edge or a light gradient along the side.
   // An occluder over the side gives profiles of a weak step; they must show a good part of the
   // side's typical step.
-  const double side_step = median(light_ends) - median(dark_ends);
+  const double side_step = median(light_ends, buffers.sorted) - median(dark_ends, buffers.sorted);
   if (side_step < kMinStepGrey) return std::nullopt;
   const int n = static_cast<int>(profiles.size());
-  std::vector<double> widths;
-  widths.reserve(profiles.size());
+  std::vector<double>& widths = buffers.widths;
+  widths.clear();
   for (const Profile& profile : profiles) {
     const std::span<const double> greys = greys_of(profile);
     double steepest = 0;
@@ -204,7 +230,7 @@ std::optional<Line2> measure_side(const cv::Mat& gray, const Eigen::Vector2d& a,
     }
     widths.push_back(steepest > 0 ? side_step / steepest : 2 * reach_px + 1.0);
   }
-  const double width_px = median(widths);
+  const double width_px = median(widths, buffers.sorted);
   const bool final_pass = max_offset_px <= kFinalPassOffsetPx;
   // Three samples cannot show a peak's top: a side that short keeps the area estimate.
   const bool blurred = allow_peak && reach_px >= 2 && width_px > kBlurredEdgeWidthPx;
@@ -215,8 +241,10 @@ std::optional<Line2> measure_side(const cv::Mat& gray, const Eigen::Vector2d& a,
   const int window_px = final_pass ? std::min(reach_px, kSharpWindowPx) : reach_px;
   const int skip = reach_px - window_px;
   // The window's dark and light ends per profile.
-  std::vector<double> window_darks;
-  std::vector<double> window_lights;
+  std::vector<double>& window_darks = buffers.window_darks;
+  std::vector<double>& window_lights = buffers.window_lights;
+  window_darks.clear();
+  window_lights.clear();
   if (skip > 0) {
     for (const Profile& profile : profiles) {
       const std::span<const double> greys = greys_of(profile);
@@ -225,19 +253,22 @@ std::optional<Line2> measure_side(const cv::Mat& gray, const Eigen::Vector2d& a,
     }
   }
   const int fine_half = static_cast<int>(std::lround(reach_px / kBlurredSampleSpacingPx));
-  std::vector<double> fine;
+  std::vector<double>& fine = buffers.fine;
   const double small_reach_px =
       std::floor(kSmallCellReachFraction * cell_px / kSmallCellSpacingPx) * kSmallCellSpacingPx;
   const bool small_cells = !blurred && reach_px <= 2 && small_reach_px >= kSmallCellMinReachPx;
   // The small cells' profiles, and their dark and light ends (empty: partly outside the image).
-  std::vector<std::vector<double>> small_profiles;
-  std::vector<double> small_darks;
-  std::vector<double> small_lights;
+  std::vector<std::vector<double>>& small_profiles = buffers.small_profiles;
+  std::vector<double>& small_darks = buffers.small_darks;
+  std::vector<double>& small_lights = buffers.small_lights;
+  small_darks.clear();
+  small_lights.clear();
   if (small_cells) {
     const int half = static_cast<int>(std::lround(small_reach_px / kSmallCellSpacingPx));
     small_profiles.resize(profiles.size());
     for (std::size_t i = 0; i < profiles.size(); ++i) {
       std::vector<double>& greys = small_profiles[i];
+      greys.clear();
       for (int k = -half; k <= half; ++k) {
         const Eigen::Vector2d p = profiles[i].base + (k * kSmallCellSpacingPx) * to_light;
         const std::optional<double> grey = bilinear_or_none(image, p.x(), p.y());
@@ -251,8 +282,8 @@ std::optional<Line2> measure_side(const cv::Mat& gray, const Eigen::Vector2d& a,
       small_lights.push_back(greys.empty() ? light_ends[i] : greys.back());
     }
   }
-  std::vector<Eigen::Vector2d> points;
-  points.reserve(profiles.size());
+  std::vector<Eigen::Vector2d>& points = buffers.points;
+  points.clear();
   for (int i = 0; i < n; ++i) {
     const Profile& profile = profiles[static_cast<std::size_t>(i)];
     const std::span<const double> greys = greys_of(profile);
@@ -315,11 +346,12 @@ std::optional<Line2> measure_side(const cv::Mat& gray, const Eigen::Vector2d& a,
 
   std::optional<Line2> line = fit_line(points);
   for (int pass = 0; pass < 2 && line; ++pass) {
-    std::vector<double> residuals;
-    residuals.reserve(points.size());
+    std::vector<double>& residuals = buffers.residuals;
+    residuals.clear();
     for (const Eigen::Vector2d& p : points) residuals.push_back(std::abs(line->signed_distance(p)));
-    const double limit = std::max(0.25, 2.5 * 1.4826 * median(residuals));
-    std::vector<Eigen::Vector2d> inliers;
+    const double limit = std::max(0.25, 2.5 * 1.4826 * median(residuals, buffers.sorted));
+    std::vector<Eigen::Vector2d>& inliers = buffers.inliers;
+    inliers.clear();
     for (std::size_t i = 0; i < points.size(); ++i) {
       if (residuals[i] <= limit) inliers.push_back(points[i]);
     }
