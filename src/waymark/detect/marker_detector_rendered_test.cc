@@ -57,7 +57,7 @@ TEST(MarkerDetectorRendered, SmallMarkers) {
   expect_score("10-20 px", score_views(spec, kViews, 301), 0.85, 0.3);
 }
 
-// Under 20 px the corners come from a fit of the whole decoded pattern, every cell edge of it
+// Small markers' corners come from a fit of the whole decoded pattern, every cell edge of it
 // (MarkerDetectorOptions::refine_from_pattern); the border's four sides alone give 0.08 px
 // at 14-20 px and 0.17 px at 10-14 px here.
 TEST(MarkerDetectorRendered, SmallMarkersHaveCornersFromTheirWholePattern) {
