@@ -115,18 +115,10 @@ MarkerFamily::MarkerFamily(const internal::FamilyTable& table)
   }
 }
 
-MarkerCellKind MarkerFamily::cell_kind(MarkerCell cell) const {
-  if (cell.x < 0 || cell.y < 0 || cell.x >= grid_cells_ || cell.y >= grid_cells_) {
-    throw InvalidArgument("cell (" + std::to_string(cell.x) + ", " + std::to_string(cell.y) +
-                          ") is outside the " + std::to_string(grid_cells_) + "x" +
-                          std::to_string(grid_cells_) + " grid of " + std::string(name_));
-  }
-  return cell_kinds_[static_cast<std::size_t>(cell.y * grid_cells_ + cell.x)];
-}
-
-int MarkerFamily::bit_at(MarkerCell cell) const {
-  if (cell_kind(cell) != MarkerCellKind::kData) return -1;
-  return cell_bits_[static_cast<std::size_t>(cell.y * grid_cells_ + cell.x)];
+void MarkerFamily::throw_outside_grid(MarkerCell cell) const {
+  throw InvalidArgument("cell (" + std::to_string(cell.x) + ", " + std::to_string(cell.y) +
+                        ") is outside the " + std::to_string(grid_cells_) + "x" +
+                        std::to_string(grid_cells_) + " grid of " + std::string(name_));
 }
 
 std::uint64_t MarkerFamily::code(int id) const {
@@ -136,18 +128,6 @@ std::uint64_t MarkerFamily::code(int id) const {
         std::to_string(code_count()) + " ids (0.." + std::to_string(code_count() - 1) + ")");
   }
   return codes_[static_cast<std::size_t>(id)];
-}
-
-bool MarkerFamily::is_white(std::uint64_t code, MarkerCell cell) const {
-  switch (cell_kind(cell)) {
-    case MarkerCellKind::kBlack:
-      return false;
-    case MarkerCellKind::kWhite:
-      return true;
-    case MarkerCellKind::kData:
-      break;
-  }
-  return ((code >> (bit_count_ - 1 - bit_at(cell))) & 1u) != 0;
 }
 
 std::uint64_t MarkerFamily::rotate(std::uint64_t code, int quarter_turns) const {

@@ -43,6 +43,7 @@
 // (a dark square on light paper). For reversed borders it is the inner edge of the black ring, a
 // light square on a dark ring (apriltag_41h12: the 5-cell square centred in the 9-cell marker).
 
+#include <cstddef>
 #include <cstdint>
 #include <span>
 #include <string_view>
@@ -88,12 +89,12 @@ class MarkerFamily {
 
   // Side of the printed square in cells.
   int grid_cells() const { return grid_cells_; }
-  MarkerCellKind cell_kind(MarkerCell cell) const;
+  MarkerCellKind cell_kind(MarkerCell cell) const { return cell_kinds_[cell_index(cell)]; }
   // The cell that holds data bit `bit` (0 = the code's most significant bit).
   MarkerCell bit_cell(int bit) const { return bit_cells_[static_cast<std::size_t>(bit)]; }
   std::span<const MarkerCell> bit_cells() const { return bit_cells_; }
   // The bit a data cell holds, or -1 for a fixed cell.
-  int bit_at(MarkerCell cell) const;
+  int bit_at(MarkerCell cell) const { return cell_bits_[cell_index(cell)]; }
 
   // The detectable border square inside the printed square (see the file comment).
   int border_offset_cells() const { return border_offset_cells_; }
@@ -105,8 +106,20 @@ class MarkerFamily {
   std::span<const std::uint64_t> codes() const { return codes_; }
   bool has_id(int id) const { return id >= 0 && id < code_count(); }
 
-  // Whether `cell` is printed white for a marker with `code`: the rendering rule.
-  bool is_white(std::uint64_t code, MarkerCell cell) const;
+  // Whether `cell` is printed white for a marker with `code`: the rendering rule. Inline: the
+  // detector asks it hundreds of times per marker it reads.
+  bool is_white(std::uint64_t code, MarkerCell cell) const {
+    const std::size_t index = cell_index(cell);
+    switch (cell_kinds_[index]) {
+      case MarkerCellKind::kBlack:
+        return false;
+      case MarkerCellKind::kWhite:
+        return true;
+      case MarkerCellKind::kData:
+        break;
+    }
+    return ((code >> (bit_count_ - 1 - cell_bits_[index])) & 1u) != 0;
+  }
 
   // Reads a code in canonical bit order: bit i comes from is_white_at(bit_cell(i)). Sampling the
   // grid of a quad whose first corner is taken as top-left gives the marker's code rotated by the
@@ -131,6 +144,15 @@ class MarkerFamily {
   std::string_view provenance() const { return provenance_; }
 
  private:
+  // The cell's index in the row-major tables; throws InvalidArgument outside the grid.
+  std::size_t cell_index(MarkerCell cell) const {
+    if (cell.x < 0 || cell.y < 0 || cell.x >= grid_cells_ || cell.y >= grid_cells_) {
+      throw_outside_grid(cell);
+    }
+    return static_cast<std::size_t>(cell.y * grid_cells_ + cell.x);
+  }
+  [[noreturn]] void throw_outside_grid(MarkerCell cell) const;
+
   std::string_view name_;
   std::string_view source_file_;
   std::string_view provenance_;
