@@ -3,6 +3,7 @@ waymark_add_module(detect
           internal/blob_segmentation.cc
           internal/cell_decoding.cc
           internal/cell_sampling.cc
+          internal/contour_hull.cc
           internal/edge_refinement.cc
           internal/grey_levels.cc
           internal/grid_check.cc
@@ -16,6 +17,7 @@ waymark_add_module(detect
 
 if(WAYMARK_BUILD_TESTS)
   waymark_add_test(detect internal/blob_segmentation_test.cc)
+  waymark_add_test(detect internal/contour_hull_test.cc)
   waymark_add_test(detect internal/threshold_test.cc)
   waymark_add_test(detect marker_detector_ids_test.cc)
   waymark_add_test(detect marker_detector_false_positive_test.cc DEPENDS opencv_imgcodecs)

@@ -11,6 +11,7 @@
 #include <opencv2/imgproc.hpp>
 
 #include <waymark/detect/internal/blob_segmentation.h>
+#include <waymark/detect/internal/contour_hull.h>
 #include <waymark/detect/internal/threshold.h>
 
 namespace waymark::internal {
@@ -237,7 +238,7 @@ std::vector<QuadCandidate> find_quad_candidates(const cv::Mat& gray, const QuadS
       area = 0.5 * static_cast<double>(area2(contour)) + 0.5 * perimeter;
       if (area < kMinSolidity * (octagon_area + 0.5 * perimeter)) continue;
     }
-    cv::convexHull(contour, hull, false, false);
+    contour_hull(contour, hull);
     hull_points.clear();
     for (int i : hull) hull_points.push_back(contour[static_cast<std::size_t>(i)]);
     const double hull_area = 0.5 * static_cast<double>(area2(hull_points)) + 0.5 * perimeter;
@@ -248,7 +249,7 @@ std::vector<QuadCandidate> find_quad_candidates(const cv::Mat& gray, const QuadS
     // yet too long beside a side's own points for that side's line: the bridged boundary has none.
     if (!quad && is_outer && !gap_bridged && std::min(box_width, box_height) >= kMinBridgedBoxPx &&
         bridge_ring_gap(contour, outline, bridged)) {
-      cv::convexHull(bridged, hull, false, false);
+      contour_hull(bridged, hull);
       quad = fit_quad(bridged, hull, std::max(2.0, min_side - 1));
       gap_bridged = true;
     }

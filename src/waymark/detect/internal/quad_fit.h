@@ -15,8 +15,8 @@ namespace waymark::internal {
 using Quad = std::array<Eigen::Vector2d, 4>;
 
 // The quad of a closed boundary (a contour of boundary pixel centres, in order) whose convex hull
-// is `hull`: indices into `contour`, as cv::convexHull(contour, hull, false, false) gives them
-// (the caller has them already from its solidity test). The boundary is cut into four runs at the
+// is `hull`: indices into `contour`, as contour_hull() gives them (the caller has them already
+// from its solidity test). The boundary is cut into four runs at the
 // corners of the largest quadrilateral inscribed in that hull; each run's line is found robustly
 // (of the candidate lines through two of the run's points, the one with the most points within
 // 1 px wins, unless on a run of 32 points or more another's points lie clearly closer to it, each
