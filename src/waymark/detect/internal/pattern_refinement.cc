@@ -217,11 +217,13 @@ class Pattern {
     stride_ = known + 2 * kPad;
     white_.resize(static_cast<std::size_t>(stride_ * stride_));
     for (int y = lo_ - kPad; y < hi_ + kPad; ++y) {
-      for (int x = lo_ - kPad; x < hi_ + kPad; ++x) {
-        const int kx = std::clamp(x, lo_, hi_ - 1) - lo_;
-        const int ky = std::clamp(y, lo_, hi_ - 1) - lo_;
-        white_[index(x, y)] = known_white[static_cast<std::size_t>(ky * known + kx)];
-      }
+      // The nearest known row, its ends repeated into the padding.
+      const auto known_row = known_white.begin() + static_cast<std::ptrdiff_t>(
+                                                       (std::clamp(y, lo_, hi_ - 1) - lo_) * known);
+      const auto row = white_.begin() + static_cast<std::ptrdiff_t>(index(lo_ - kPad, y));
+      std::fill(row, row + kPad, known_row[0]);
+      std::copy(known_row, known_row + known, row + kPad);
+      std::fill(row + kPad + known, row + stride_, known_row[known - 1]);
     }
     for (int y = lo_; y < hi_; ++y) {
       for (int x = lo_; x < hi_; ++x) {
@@ -398,10 +400,10 @@ class Fit {
     // The blur's parameter is its variance: blurring is linear in it to first order (the heat
     // equation), where a step in sigma overshoots or stalls.
     const double half_inv_sigma = 0.5 / sigma_px;
-    // The rows scaled by the square roots of their weights, then one matrix product: a rank-one
-    // update per pixel would load and store the whole 11 x 11 sum for every pixel. Single
-    // precision (four lanes instead of two) is ample for a Gauss-Newton step of a few hundred
-    // pixels whose grey levels hold 8 bits.
+    // The rows scaled by the square roots of their weights, then the sums over whole columns: a
+    // rank-one update per pixel would load and store the whole 11 x 11 sum for every pixel.
+    // Single precision (twice the lanes) is ample for a Gauss-Newton step of a few hundred pixels
+    // whose grey levels hold 8 bits.
     jacobian_.resize(static_cast<Eigen::Index>(pixels_.size()), kParams);
     weighted_residual_.resize(static_cast<Eigen::Index>(pixels_.size()));
     for (std::size_t n = 0; n < pixels_.size(); ++n) {
@@ -423,8 +425,15 @@ class Fit {
           static_cast<float>(root_weight), static_cast<float>(root_weight * s.coverage);
       weighted_residual_(i) = static_cast<float>(root_weight * r);
     }
-    normal = (jacobian_.transpose() * jacobian_).cast<double>();
-    gradient = (jacobian_.transpose() * weighted_residual_).cast<double>();
+    // The 66 distinct sums of J^T J as dot products of the columns: a general matrix product
+    // computes all 121 and spends more than that packing blocks (-2.2 M instructions per 80
+    // fitted 14-20 px markers).
+    for (int a = 0; a < kParams; ++a) {
+      for (int b = 0; b <= a; ++b) {
+        normal(a, b) = normal(b, a) = jacobian_.col(a).dot(jacobian_.col(b));
+      }
+      gradient(a) = jacobian_.col(a).dot(weighted_residual_);
+    }
   }
 
   // image_to_grid after the update `step` (parameters 0..7).
