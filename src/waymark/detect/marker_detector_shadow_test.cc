@@ -4,6 +4,7 @@
 // cell levels must model the step in the light (and not mistake a gradient for one).
 #include <waymark/detect/marker_detector.h>
 
+#include <stdexcept>
 #include <vector>
 
 #include <gtest/gtest.h>
@@ -83,14 +84,23 @@ std::vector<internal::LevelSample> quiet_ring(double (*grey_at)(double x, double
   return ring;
 }
 
+// The search over the ring's cell centres, as a decoder sets it up for its white references.
+internal::LightStepSearch ring_search() {
+  std::vector<Eigen::Vector2d> positions;
+  for (const internal::LevelSample& s : quiet_ring([](double, double) { return 0.0; })) {
+    positions.emplace_back(s.x, s.y);
+  }
+  return internal::LightStepSearch(positions);
+}
+
 TEST(MarkerDetectorShadow, LightStepIsFoundAcrossAShadowEdgeAndNotInAGradient) {
+  const internal::LightStepSearch search = ring_search();
   // A shadow keeping half the light beyond the line x + y = 7 (through the grid's centre at 45
   // degrees), on top of a mild gradient.
   const auto shadowed = [](double x, double y) {
     return (200.0 + 2.0 * x) * (x + y > 7 ? 0.5 : 1.0);
   };
-  const std::optional<internal::LightStep> step =
-      internal::find_light_step(quiet_ring(shadowed), 10);
+  const std::optional<internal::LightStep> step = search.find(quiet_ring(shadowed), 10);
   ASSERT_TRUE(step.has_value());
   // The line found separates every ring cell as the shadow does.
   for (const internal::LevelSample& s : quiet_ring(shadowed)) {
@@ -108,7 +118,14 @@ TEST(MarkerDetectorShadow, LightStepIsFoundAcrossAShadowEdgeAndNotInAGradient) {
   const auto gradient = [](double x, double y) {
     return 150.0 + 4.0 * x + 2.0 * y + 3.0 * (static_cast<int>(3 * x + 5 * y + 8) % 3 - 1);
   };
-  EXPECT_FALSE(internal::find_light_step(quiet_ring(gradient), 10).has_value());
+  EXPECT_FALSE(search.find(quiet_ring(gradient), 10).has_value());
+}
+
+TEST(MarkerDetectorShadow, LightStepSearchRefusesCellsOtherThanItsOwn) {
+  const internal::LightStepSearch search = ring_search();
+  std::vector<internal::LevelSample> fewer = quiet_ring([](double, double) { return 200.0; });
+  fewer.pop_back();
+  EXPECT_THROW(search.find(fewer, 10), std::logic_error);
 }
 
 }  // namespace

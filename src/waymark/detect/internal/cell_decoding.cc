@@ -55,6 +55,11 @@ FamilyDecoder::FamilyDecoder(const MarkerFamily& family, int max_bit_errors)
       }
     }
   }
+  std::vector<Eigen::Vector2d> white_positions;
+  for (const Reference& r : references_) {
+    if (r.white) white_positions.emplace_back(r.x + 0.5, r.y + 0.5);
+  }
+  step_search_ = LightStepSearch(white_positions);
 }
 
 std::optional<FamilyDecoder::FittedLevels> FamilyDecoder::fit_reference_levels(
@@ -103,7 +108,7 @@ std::optional<DecodedCells> FamilyDecoder::decode(const CellGreys& greys,
   for (const Reference& r : references_) {
     if (r.white) whites.push_back(LevelSample{r.x + 0.5, r.y + 0.5, greys.at(r.x, r.y)});
   }
-  const std::optional<LightStep> step = find_light_step(whites, limits.min_contrast_grey);
+  const std::optional<LightStep> step = step_search_.find(whites, limits.min_contrast_grey);
   if (!step) return decoded;
   const std::optional<FittedLevels> stepped = fit_reference_levels(greys, &*step);
   if (!stepped || stepped->disagreeing > planes->disagreeing ||

@@ -70,6 +70,7 @@ class FamilyDecoder {
 
   CodeLookup lookup_;
   std::vector<Reference> references_;
+  LightStepSearch step_search_;  // over the white references, in references_' order
 };
 
 }  // namespace waymark::internal

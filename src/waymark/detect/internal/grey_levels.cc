@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 #include <numbers>
+#include <stdexcept>
+#include <string>
 #include <vector>
 
 #include <Eigen/Cholesky>
@@ -66,8 +68,32 @@ bool fit_level(std::span<const LevelSample> samples, const LightStep* step, Eige
   return true;
 }
 
-std::optional<LightStep> find_light_step(std::span<const LevelSample> whites,
-                                         double min_step_grey) {
+LightStepSearch::LightStepSearch(std::span<const Eigen::Vector2d> positions)
+    : positions_(positions.begin(), positions.end()) {
+  const std::size_t n = positions_.size();
+  for (int d = 0; d < kStepDirections; ++d) {
+    const double angle = std::numbers::pi * d / kStepDirections;
+    Direction direction;
+    direction.normal = Eigen::Vector2d(std::cos(angle), std::sin(angle));
+    std::vector<double> along(n);
+    for (std::size_t i = 0; i < n; ++i) along[i] = direction.normal.dot(positions_[i]);
+    direction.order.resize(n);
+    for (std::size_t i = 0; i < n; ++i) direction.order[i] = static_cast<int>(i);
+    std::stable_sort(direction.order.begin(), direction.order.end(), [&](int a, int b) {
+      return along[static_cast<std::size_t>(a)] < along[static_cast<std::size_t>(b)];
+    });
+    for (const int i : direction.order)
+      direction.along.push_back(along[static_cast<std::size_t>(i)]);
+    directions_.push_back(std::move(direction));
+  }
+}
+
+std::optional<LightStep> LightStepSearch::find(std::span<const LevelSample> whites,
+                                               double min_step_grey) const {
+  if (whites.size() != positions_.size()) {
+    throw std::logic_error("LightStepSearch::find: " + std::to_string(whites.size()) +
+                           " cells given for " + std::to_string(positions_.size()) + " positions");
+  }
   const int n = static_cast<int>(whites.size());
   if (n < 8) return std::nullopt;
   Eigen::Vector3d plane;
@@ -77,7 +103,7 @@ std::optional<LightStep> find_light_step(std::span<const LevelSample> whites,
   // Residuals of a quarter of the step would be the least a step leaves on a plane fit.
   if (plane_residuals < n * (0.25 * min_step_grey) * (0.25 * min_step_grey)) return std::nullopt;
 
-  // Best split into two constant groups: per direction, cells sorted along it and every split
+  // Best split into two constant groups: per direction, every split of the cells sorted along it
   // scored from prefix sums.
   double total = 0;
   double total_squares = 0;
@@ -85,37 +111,25 @@ std::optional<LightStep> find_light_step(std::span<const LevelSample> whites,
     total += s.grey;
     total_squares += s.grey * s.grey;
   }
-  std::vector<int> order(static_cast<std::size_t>(n));
-  std::vector<double> along(static_cast<std::size_t>(n));
   double best_residuals = plane_residuals;
   std::optional<LightStep> best;
-  for (int d = 0; d < kStepDirections; ++d) {
-    const double angle = std::numbers::pi * d / kStepDirections;
-    const Eigen::Vector2d normal(std::cos(angle), std::sin(angle));
-    for (int i = 0; i < n; ++i) {
-      const LevelSample& s = whites[static_cast<std::size_t>(i)];
-      along[static_cast<std::size_t>(i)] = normal.x() * s.x + normal.y() * s.y;
-      order[static_cast<std::size_t>(i)] = i;
-    }
-    std::sort(order.begin(), order.end(), [&](int a, int b) {
-      return along[static_cast<std::size_t>(a)] < along[static_cast<std::size_t>(b)];
-    });
+  for (const Direction& direction : directions_) {
     double sum = 0;
     double squares = 0;
     for (int k = 1; k < n; ++k) {
       const double grey =
-          whites[static_cast<std::size_t>(order[static_cast<std::size_t>(k - 1)])].grey;
+          whites[static_cast<std::size_t>(direction.order[static_cast<std::size_t>(k - 1)])].grey;
       sum += grey;
       squares += grey * grey;
       if (k < kMinCellsPerSide || n - k < kMinCellsPerSide) continue;
-      const double before = along[static_cast<std::size_t>(order[static_cast<std::size_t>(k - 1)])];
-      const double after = along[static_cast<std::size_t>(order[static_cast<std::size_t>(k)])];
+      const double before = direction.along[static_cast<std::size_t>(k - 1)];
+      const double after = direction.along[static_cast<std::size_t>(k)];
       if (after - before < 1e-6) continue;
       const double residuals = (squares - sum * sum / k) +
                                (total_squares - squares - (total - sum) * (total - sum) / (n - k));
       if (residuals < best_residuals) {
         best_residuals = residuals;
-        best = LightStep{normal, 0.5 * (before + after)};
+        best = LightStep{direction.normal, 0.5 * (before + after)};
       }
     }
   }

@@ -6,6 +6,7 @@
 
 #include <optional>
 #include <span>
+#include <vector>
 
 #include <Eigen/Core>
 
@@ -51,13 +52,33 @@ struct LevelSample {
 bool fit_level(std::span<const LevelSample> samples, const LightStep* step, Eigen::Vector3d& plane,
                double& step_grey);
 
-// The shadow edge across `whites` (the cells that are white when lit alike), if any: the straight
-// line that best splits them into two groups of constant grey (searched over 16 directions and
-// every split between neighbouring cells, at least three cells a side), kept only when a plane
-// plus a step there fits the cells at least four times better (in squared residuals) than a
-// plane alone and the step is at least `min_step_grey`. A gradient alone does not pass: a plane
-// already fits it. nullopt for fewer than eight cells or cells a plane fits to within a quarter
-// of min_step_grey (root mean square), which skips the search on evenly lit markers.
-std::optional<LightStep> find_light_step(std::span<const LevelSample> whites, double min_step_grey);
+// The search for a shadow edge across cells at fixed grid positions (a family's white reference
+// cells). The cells' order along each searched direction depends on their positions only, so it
+// is sorted once here rather than for every marker read (that sorting was over half the search).
+class LightStepSearch {
+ public:
+  LightStepSearch() = default;
+  explicit LightStepSearch(std::span<const Eigen::Vector2d> positions);
+
+  // The shadow edge across `whites` (the cells that are white when lit alike, at the positions
+  // given to the constructor and in their order; throws std::logic_error otherwise), if any: the
+  // straight line that best splits them into two groups of constant grey (searched over 16
+  // directions and every split between neighbouring cells, at least three cells a side), kept
+  // only when a plane plus a step there fits the cells at least four times better (in squared
+  // residuals) than a plane alone and the step is at least `min_step_grey`. A gradient alone does
+  // not pass: a plane already fits it. nullopt for fewer than eight cells or cells a plane fits
+  // to within a quarter of min_step_grey (root mean square), which skips the search on evenly lit
+  // markers.
+  std::optional<LightStep> find(std::span<const LevelSample> whites, double min_step_grey) const;
+
+ private:
+  struct Direction {
+    Eigen::Vector2d normal;
+    std::vector<int> order;     // the cells sorted along the normal
+    std::vector<double> along;  // their positions along it, in that order
+  };
+  std::vector<Eigen::Vector2d> positions_;
+  std::vector<Direction> directions_;
+};
 
 }  // namespace waymark::internal
