@@ -12,9 +12,9 @@ namespace waymark::internal {
 // collinear points, turning clockwise on screen (y down), as cv::convexHull(contour, hull,
 // false, false) orders them (its first vertex may differ). Only each row's leftmost and rightmost
 // points can be vertices, and they come sorted by row: the hull of a boundary of n points over h
-// rows costs O(n + h) without the sort a general hull needs (about a fifth of cv::convexHull's
-// instructions on the bench's boundaries). A point the boundary passes twice is taken at its first
-// index. Empty for an empty contour.
+// rows costs O(n + h) without the sort a general hull needs (0.6 times cv::convexHull's
+// instructions on the bench's boundaries). A point the boundary passes twice is taken at its
+// first index. Empty for an empty contour.
 void contour_hull(std::span<const cv::Point> contour, std::vector<int>& hull);
 
 }  // namespace waymark::internal
