@@ -33,6 +33,18 @@ TEST(Homography, MapsTheFourPointsAndAgreesWithOpenCvInBetween) {
   }
 }
 
+TEST(Homography, MapsTheSquareOfItsGridToTheQuadItWasMadeFromAtAnyScale) {
+  const Quad square = {Eigen::Vector2d(0, 0), Eigen::Vector2d(10, 0), Eigen::Vector2d(10, 10),
+                       Eigen::Vector2d(0, 10)};
+  const Quad seen = {Eigen::Vector2d(12.5, 30.0), Eigen::Vector2d(40.0, 28.0),
+                     Eigen::Vector2d(44.0, 61.0), Eigen::Vector2d(9.0, 55.5)};
+  const std::optional<Homography> h = Homography::from_points(square, seen);
+  ASSERT_TRUE(h);
+  const Homography scaled(-3.0 * h->matrix());
+  const Quad mapped = scaled.map_square(10);
+  for (std::size_t k = 0; k < 4; ++k) EXPECT_LT((mapped[k] - seen[k]).norm(), 1e-9) << k;
+}
+
 TEST(Homography, ThreePointsOnALineHaveNone) {
   const Quad square = {Eigen::Vector2d(0, 0), Eigen::Vector2d(1, 0), Eigen::Vector2d(1, 1),
                        Eigen::Vector2d(0, 1)};

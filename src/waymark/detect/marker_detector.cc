@@ -220,9 +220,7 @@ std::optional<Found> MarkerDetector::Impl::read_quad(const cv::Mat& gray,
         }
       }
       if (unrefined && !pattern_fitted) continue;
-      const double g = layout.cells;
-      const Quad printed = {fitted.map(Eigen::Vector2d(0, 0)), fitted.map(Eigen::Vector2d(g, 0)),
-                            fitted.map(Eigen::Vector2d(g, g)), fitted.map(Eigen::Vector2d(0, g))};
+      const Quad printed = fitted.map_square(layout.cells);
       Found found;
       found.family_index = index;
       found.detection.family = &decoders[index].family();
@@ -246,22 +244,27 @@ MarkerDetector& MarkerDetector::operator=(MarkerDetector&&) noexcept = default;
 
 std::vector<MarkerDetection> MarkerDetector::detect(const GrayImageView& image) const {
   if (image.empty()) return {};
+  const MarkerDetectorOptions& opts = impl_->options;
   // A header over the caller's pixels; nothing writes to it.
   const cv::Mat gray(image.height, image.width, CV_8UC1, const_cast<std::uint8_t*>(image.data),
                      static_cast<std::size_t>(image.stride_bytes));
   cv::Mat searched = gray;
-  if (impl_->options.decimation > 1) {
-    const int d = impl_->options.decimation;
+  if (opts.decimation > 1) {
+    const int d = opts.decimation;
     cv::resize(gray, searched, cv::Size(gray.cols / d, gray.rows / d), 0, 0, cv::INTER_AREA);
   }
   // The image's noise, full resolution: the pattern fit's residual is judged against it
-  // (pattern_refinement.h).
-  const double noise_grey = internal::estimate_noise_grey(gray);
-  if (impl_->options.adapt_to_noise) {
+  // (pattern_refinement.h), and at full resolution the search's smoothing. Not measured when
+  // neither is done.
+  const bool fits_patterns = opts.refine_corners && opts.refine_from_pattern;
+  const double noise_grey = fits_patterns || (opts.adapt_to_noise && opts.decimation == 1)
+                                ? internal::estimate_noise_grey(gray)
+                                : 0;
+  if (opts.adapt_to_noise) {
     const double searched_noise_grey =
-        impl_->options.decimation > 1 ? internal::estimate_noise_grey(searched) : noise_grey;
+        opts.decimation > 1 ? internal::estimate_noise_grey(searched) : noise_grey;
     const double sigma_px =
-        internal::search_smoothing_sigma_px(searched_noise_grey, impl_->options.min_contrast_grey);
+        internal::search_smoothing_sigma_px(searched_noise_grey, opts.min_contrast_grey);
     if (sigma_px > 0) {
       cv::Mat smoothed;
       cv::GaussianBlur(searched, smoothed, cv::Size(), sigma_px, sigma_px, cv::BORDER_REPLICATE);
@@ -277,9 +280,8 @@ std::vector<MarkerDetection> MarkerDetector::detect(const GrayImageView& image) 
       results[i] = impl_->read_quad(gray, candidates[i], noise_grey);
     }
   };
-  const std::size_t threads =
-      std::min<std::size_t>(static_cast<std::size_t>(impl_->options.threads),
-                            std::max<std::size_t>(1, candidates.size() / 16));
+  const std::size_t threads = std::min<std::size_t>(
+      static_cast<std::size_t>(opts.threads), std::max<std::size_t>(1, candidates.size() / 16));
   if (threads <= 1) {
     work(0, 1);
   } else {

@@ -28,12 +28,6 @@ Homography grid_to_image(const Corners& corners, int cells) {
   return h.value_or(Homography());
 }
 
-Corners corners_of(const Homography& h, int cells) {
-  const double g = cells;
-  return {h.map(Eigen::Vector2d(0, 0)), h.map(Eigen::Vector2d(g, 0)), h.map(Eigen::Vector2d(g, g)),
-          h.map(Eigen::Vector2d(0, g))};
-}
-
 struct Outcome {
   int markers = 0;
   int fitted = 0;
@@ -71,7 +65,7 @@ Outcome fit_views(const MarkerViewSpec& spec, int views, std::uint64_t seed, dou
       ++outcome.fitted;
       outcome.sigma_sum_px += fit->blur_sigma_px;
       EXPECT_LT(fit->rms_after_grey, fit->rms_before_grey);
-      const Corners fitted = corners_of(fit->grid_to_image, cells);
+      const Corners fitted = fit->grid_to_image.map_square(cells);
       for (int k = 0; k < 4; ++k) {
         outcome.fitted_squared_sum += (fitted[k] - truth.corners_px[k]).squaredNorm();
         ++outcome.fitted_corners;

@@ -456,18 +456,6 @@ class Fit {
   Eigen::VectorXf weighted_residual_;
 };
 
-std::array<Eigen::Vector2d, 4> printed_corners(const Eigen::Matrix3d& grid_to_image, int cells) {
-  std::array<Eigen::Vector2d, 4> corners;
-  const double g = cells;
-  const std::array<Eigen::Vector2d, 4> grid = {Eigen::Vector2d(0, 0), Eigen::Vector2d(g, 0),
-                                               Eigen::Vector2d(g, g), Eigen::Vector2d(0, g)};
-  for (std::size_t k = 0; k < 4; ++k) {
-    const Eigen::Vector3d q = grid_to_image * Eigen::Vector3d(grid[k].x(), grid[k].y(), 1.0);
-    corners[k] = q.head<2>() / q.z();
-  }
-  return corners;
-}
-
 // The start's blur: of kStartSigmasPx, the one whose plain least-squares residual is smallest at
 // the start geometry, on one in kStartSearchPixelStep of the pixels.
 double start_blur_sigma_px(const Pattern& pattern, int cells, const std::vector<Pixel>& pixels,
@@ -511,8 +499,7 @@ std::optional<PatternFit> refine_pattern(const cv::Mat& gray, const Homography& 
   const Pattern pattern(family, sampled_code);
   const Eigen::Matrix3d start_image_to_grid = grid_to_image.matrix().inverse();
   if (!start_image_to_grid.allFinite()) return std::nullopt;
-  const std::array<Eigen::Vector2d, 4> start_corners =
-      printed_corners(grid_to_image.matrix(), cells);
+  const std::array<Eigen::Vector2d, 4> start_corners = grid_to_image.map_square(cells);
   Eigen::Vector2d centre = Eigen::Vector2d::Zero();
   for (const Eigen::Vector2d& c : start_corners) centre += 0.25 * c;
   const double side_px =
@@ -640,8 +627,9 @@ std::optional<PatternFit> refine_pattern(const cv::Mat& gray, const Homography& 
     trial.image_to_grid = fit.updated(current.image_to_grid, step);
     trial.sigma_px = std::sqrt(std::clamp(current.sigma_px * current.sigma_px + step(8),
                                           kMinSigmaPx * kMinSigmaPx, kMaxSigmaPx * kMaxSigmaPx));
-    const double moved = max_distance(printed_corners(trial.image_to_grid.inverse(), cells),
-                                      printed_corners(current.image_to_grid.inverse(), cells));
+    const double moved =
+        max_distance(Homography(trial.image_to_grid.inverse()).map_square(cells),
+                     Homography(current.image_to_grid.inverse()).map_square(cells));
     if (improved && moved < kConvergedPx) {
       // A step this small from a point that already lowered the cost is taken without being
       // evaluated (the shading would cost as much as a step): the levels and the residual stay
@@ -670,15 +658,12 @@ std::optional<PatternFit> refine_pattern(const cv::Mat& gray, const Homography& 
       rms_after > kMaxNoiseRms * noise_grey + kModelRelativeRms * std::abs(light(3))) {
     return std::nullopt;
   }
-  const Eigen::Matrix3d refined = image_to_grid.inverse();
-  const std::array<Eigen::Vector2d, 4> corners = printed_corners(refined, cells);
-  if (max_distance(corners, start_corners) > max_corner_shift_cells * cell_px) return std::nullopt;
-  const std::array<Eigen::Vector2d, 4> grid = {Eigen::Vector2d(0, 0), Eigen::Vector2d(cells, 0),
-                                               Eigen::Vector2d(cells, cells),
-                                               Eigen::Vector2d(0, cells)};
-  const std::optional<Homography> h = Homography::from_points(grid, corners);
-  if (!h) return std::nullopt;
-  return PatternFit{*h, sigma_px, rms_before, rms_after};
+  const Homography refined(image_to_grid.inverse());
+  const std::array<Eigen::Vector2d, 4> corners = refined.map_square(cells);
+  if (!(max_distance(corners, start_corners) <= max_corner_shift_cells * cell_px)) {
+    return std::nullopt;
+  }
+  return PatternFit{refined, sigma_px, rms_before, rms_after};
 }
 
 }  // namespace waymark::internal
