@@ -297,7 +297,7 @@ namespace {
 // neighbours may lie outside the image (and count as unset there); blobs away from the border
 // skip that test on every step.
 template <bool Checked>
-void follow_border(const cv::Mat& mask, cv::Point first, bool is_hole,
+void follow_border(const cv::Mat& mask, cv::Point first, bool is_hole, std::size_t max_points,
                    std::vector<cv::Point>& boundary) {
   // The 8 neighbours, counter-clockwise on screen from the right.
   static constexpr int kDx[8] = {1, 1, 0, -1, -1, -1, 0, 1};
@@ -336,7 +336,7 @@ void follow_border(const cv::Mat& mask, cv::Point first, bool is_hole,
     } while (!is_set(here, point, s));
     boundary.push_back(point);
     const std::uint8_t* const next = here + step[s];
-    if (next == first_pixel && here == last_pixel) return;
+    if ((next == first_pixel && here == last_pixel) || boundary.size() > max_points) return;
     here = next;
     point.x += kDx[s];
     point.y += kDy[s];
@@ -346,7 +346,8 @@ void follow_border(const cv::Mat& mask, cv::Point first, bool is_hole,
 
 }  // namespace
 
-void BlobSegmentation::trace_boundary(const Blob& blob, std::vector<cv::Point>& boundary) const {
+void BlobSegmentation::trace_boundary(const Blob& blob, std::vector<cv::Point>& boundary,
+                                      std::size_t max_points) const {
   boundary.clear();
   // The border's pixels lie within the blob's box (a hole's: one pixel beyond), their neighbours
   // one pixel further.
@@ -354,9 +355,9 @@ void BlobSegmentation::trace_boundary(const Blob& blob, std::vector<cv::Point>& 
   const bool inside = blob.min_x - reach >= 0 && blob.min_y - reach >= 0 &&
                       blob.max_x + reach < mask_.cols && blob.max_y + reach < mask_.rows;
   if (inside) {
-    follow_border<false>(mask_, blob.trace_start, blob.is_hole, boundary);
+    follow_border<false>(mask_, blob.trace_start, blob.is_hole, max_points, boundary);
   } else {
-    follow_border<true>(mask_, blob.trace_start, blob.is_hole, boundary);
+    follow_border<true>(mask_, blob.trace_start, blob.is_hole, max_points, boundary);
   }
 }
 

@@ -5,7 +5,9 @@
 // the few that may be a marker's border pay for their boundary.
 
 #include <array>
+#include <cstddef>
 #include <cstdint>
+#include <limits>
 #include <vector>
 
 #include <opencv2/core/mat.hpp>
@@ -57,8 +59,11 @@ class BlobSegmentation {
   // first) and in the same order from the same first point, trace_start. A component's outer
   // border runs counter-clockwise on screen, a hole's border clockwise; a pixel where the border
   // touches itself (a one-pixel-wide part) comes more than once. Replaces the contents of
-  // `boundary`.
-  void trace_boundary(const Blob& blob, std::vector<cv::Point>& boundary) const;
+  // `boundary`. A border longer than `max_points` is cut short after max_points + 1 points: a
+  // caller that would reject it for its length alone need not follow it round (a textured
+  // background's dark regions run to thousands of points).
+  void trace_boundary(const Blob& blob, std::vector<cv::Point>& boundary,
+                      std::size_t max_points = std::numeric_limits<std::size_t>::max()) const;
 
  private:
   cv::Mat mask_;  // shares the caller's pixels

@@ -217,6 +217,30 @@ TEST(BlobSegmentation, AnyStrideAndAnyNonzeroValue) {
   expect_same_as_find_contours(view, "view");
 }
 
+// A trace cut short at max_points is the whole trace's first max_points + 1 points; a border of
+// max_points or fewer is traced whole.
+TEST(BlobSegmentation, TraceCutShortIsTheStartOfTheWholeTrace) {
+  const cv::Mat mask = random_mask(60, 80, 0.55, 31);
+  const BlobSegmentation segmentation(mask, true, true);
+  std::vector<cv::Point> whole;
+  std::vector<cv::Point> cut;
+  int cut_short = 0;
+  for (const Blob& blob : segmentation.blobs()) {
+    segmentation.trace_boundary(blob, whole);
+    for (const std::size_t max_points : {std::size_t{1}, std::size_t{7}, std::size_t{100}}) {
+      segmentation.trace_boundary(blob, cut, max_points);
+      if (whole.size() <= max_points) {
+        EXPECT_EQ(cut, whole);
+      } else {
+        ++cut_short;
+        ASSERT_EQ(cut.size(), max_points + 1);
+        EXPECT_TRUE(std::equal(cut.begin(), cut.end(), whole.begin()));
+      }
+    }
+  }
+  EXPECT_GT(cut_short, 10);
+}
+
 TEST(BlobSegmentation, GivesOnlyWhatIsAskedForInTheSameOrder) {
   const cv::Mat mask = random_mask(50, 70, 0.5, 99);
   const std::vector<Blob> both = BlobSegmentation(mask, true, true).blobs();

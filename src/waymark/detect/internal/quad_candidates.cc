@@ -190,7 +190,7 @@ std::vector<QuadCandidate> find_quad_candidates(const cv::Mat& gray, const QuadS
 
   const double scale = search.decimation;
   const double min_side = search.min_side_px / scale;
-  const double max_perimeter = 2.0 * (gray.cols + gray.rows);
+  const std::size_t max_perimeter = 2 * static_cast<std::size_t>(gray.cols + gray.rows);
   std::vector<QuadCandidate> candidates;
   std::vector<cv::Point> contour;
   std::vector<cv::Point> bridged;
@@ -216,9 +216,10 @@ std::vector<QuadCandidate> find_quad_candidates(const cv::Mat& gray, const QuadS
       const double hexagon_area = 0.5 * static_cast<double>(area2(blob.extreme_points));
       if (max_area < kMinSolidity * (hexagon_area + 0.5 * min_perimeter)) continue;
     }
-    segmentation.trace_boundary(blob, contour);
+    // A boundary longer than any the tests below keep is not followed round.
+    segmentation.trace_boundary(blob, contour, max_perimeter);
     double perimeter = static_cast<double>(contour.size());
-    if (perimeter < 4 * min_side - 4 || perimeter > max_perimeter) continue;
+    if (perimeter < 4 * min_side - 4 || contour.size() > max_perimeter) continue;
     // The traced boundary runs along pixel centres, so its area misses about half a pixel all
     // round; add it back before comparing with the hull.
     double area = 0.5 * static_cast<double>(area2(contour)) + 0.5 * perimeter;
