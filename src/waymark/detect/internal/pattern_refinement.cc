@@ -578,6 +578,7 @@ std::optional<PatternFit> refine_pattern(const cv::Mat& gray, const Homography& 
   // normal equations only where a step is taken from).
   struct Pass {
     Eigen::Matrix3d image_to_grid;
+    std::array<Eigen::Vector2d, 4> corners;  // the printed square's, in the image
     double sigma_px = 0;
     std::vector<Shade> shades;
     Light light;
@@ -605,8 +606,12 @@ std::optional<PatternFit> refine_pattern(const cv::Mat& gray, const Homography& 
   auto linearise = [&fit](Pass& pass) {
     fit.normal_equations(pass.shades, pass.sigma_px, pass.light, pass.normal, pass.gradient);
   };
+  auto corners_of = [cells](const Eigen::Matrix3d& image_to_grid) {
+    return Homography(image_to_grid.inverse()).map_square(cells);
+  };
   Pass current;
   current.image_to_grid = start_image_to_grid;
+  current.corners = corners_of(start_image_to_grid);
   current.sigma_px = start_sigma_px;
   if (!run(current)) return std::nullopt;
   linearise(current);
@@ -625,16 +630,16 @@ std::optional<PatternFit> refine_pattern(const cv::Mat& gray, const Homography& 
     const Vector step = ldlt.solve(current.gradient);
     if (!step.allFinite()) return std::nullopt;
     trial.image_to_grid = fit.updated(current.image_to_grid, step);
+    trial.corners = corners_of(trial.image_to_grid);
     trial.sigma_px = std::sqrt(std::clamp(current.sigma_px * current.sigma_px + step(8),
                                           kMinSigmaPx * kMinSigmaPx, kMaxSigmaPx * kMaxSigmaPx));
-    const double moved =
-        max_distance(Homography(trial.image_to_grid.inverse()).map_square(cells),
-                     Homography(current.image_to_grid.inverse()).map_square(cells));
+    const double moved = max_distance(trial.corners, current.corners);
     if (improved && moved < kConvergedPx) {
       // A step this small from a point that already lowered the cost is taken without being
       // evaluated (the shading would cost as much as a step): the levels and the residual stay
       // those of the point it starts from.
       current.image_to_grid = trial.image_to_grid;
+      current.corners = trial.corners;
       current.sigma_px = trial.sigma_px;
       converged = true;
     } else if (run(trial) && trial.cost < current.cost) {
@@ -658,12 +663,10 @@ std::optional<PatternFit> refine_pattern(const cv::Mat& gray, const Homography& 
       rms_after > kMaxNoiseRms * noise_grey + kModelRelativeRms * std::abs(light(3))) {
     return std::nullopt;
   }
-  const Homography refined(image_to_grid.inverse());
-  const std::array<Eigen::Vector2d, 4> corners = refined.map_square(cells);
-  if (!(max_distance(corners, start_corners) <= max_corner_shift_cells * cell_px)) {
+  if (!(max_distance(current.corners, start_corners) <= max_corner_shift_cells * cell_px)) {
     return std::nullopt;
   }
-  return PatternFit{refined, sigma_px, rms_before, rms_after};
+  return PatternFit{Homography(image_to_grid.inverse()), sigma_px, rms_before, rms_after};
 }
 
 }  // namespace waymark::internal
