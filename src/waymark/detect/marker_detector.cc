@@ -74,7 +74,17 @@ double mean_side(const Quad& quad) {
   return sum / 4;
 }
 
+// The default correction stops where more random codes than this would decode (max_bit_errors).
+constexpr double kMaxRandomMatchFraction = 0.02;
+
 }  // namespace
+
+int MarkerDetectorOptions::bit_errors_for(const MarkerFamily& family) const {
+  if (max_bit_errors >= 0) return std::min(max_bit_errors, family.max_correctable_bits());
+  int bits = family.max_correctable_bits();
+  while (bits > 0 && family.random_match_fraction(bits) > kMaxRandomMatchFraction) --bits;
+  return bits;
+}
 
 void MarkerDetectorOptions::validate() const {
   if (families.empty()) {
@@ -126,10 +136,7 @@ struct MarkerDetector::Impl {
     double smallest_border_ratio = 1;
     for (const std::string& name : options.families) {
       const MarkerFamily& family = marker_family(name);
-      const int bits = options.max_bit_errors < 0
-                           ? family.max_correctable_bits()
-                           : std::min(options.max_bit_errors, family.max_correctable_bits());
-      decoders.emplace_back(family, bits);
+      decoders.emplace_back(family, options.bit_errors_for(family));
       const bool dark_inside = family.border_polarity() == BorderPolarity::kBlackInside;
       smallest_border_ratio =
           std::min(smallest_border_ratio,

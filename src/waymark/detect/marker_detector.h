@@ -28,7 +28,13 @@ struct MarkerDetectorOptions {
   // Bit errors a match may have, per family: min(max_bit_errors, family.max_correctable_bits()).
   // Lower = fewer false positives from noise, fewer worn/blurred markers recovered. -1 (default)
   // = each family's max_correctable_bits(), which within the rotation-aware minimum Hamming
-  // distance never confuses two ids.
+  // distance never confuses two ids, less where that much correction would let more than 2 % of
+  // random codes read as markers (MarkerFamily::random_match_fraction): on small dense families
+  // clutter then decodes (aruco_4x4_250 with 1 bit: 26 %, the three false positives with every
+  // family configured on opencv-doc's 579 jpg photos and figures). By default the 4x4 ArUco
+  // families and apriltag_16h5 are read without correction, aruco_5x5_1000 with 1 bit,
+  // aruco_5x5_100 and apriltag_circle21h7 with 2, apriltag_25h9 with 3; all others with their full
+  // bound (apriltag_36h11: 5 bits, 1.5 %). bit_errors_for() gives the bound in force.
   int max_bit_errors = -1;
   // Speed/range knob: quads are searched on the image shrunk by this factor (area averaging),
   // then every corner is refined and every cell sampled on the full-resolution image, so corner
@@ -90,6 +96,8 @@ struct MarkerDetectorOptions {
   bool refine_from_pattern = true;
 
   void validate() const;
+  // The bit errors a match of `family` may have under these options (see max_bit_errors).
+  int bit_errors_for(const MarkerFamily& family) const;
 };
 
 struct MarkerDetection {

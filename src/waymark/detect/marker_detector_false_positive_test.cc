@@ -62,16 +62,10 @@ TEST(MarkerDetectorFalsePositives, NoneOnNaturalPhotos) {
   }
   std::vector<std::filesystem::path> photos;
   for (const auto& entry : std::filesystem::directory_iterator(folder)) {
-    const std::string name = entry.path().filename().string();
     const std::string ext = entry.path().extension().string();
-    if (ext != ".jpg" && ext != ".png") continue;
-    // Chessboards (left*/right* calibration shots, chessboard.png, board.jpg) hold dark squares on
-    // light ones by design; they are checked by their own detector.
-    if (name.rfind("left", 0) == 0 || name.rfind("right", 0) == 0) continue;
-    if (name.find("chess") != std::string::npos || name.find("board") != std::string::npos) {
-      continue;
-    }
-    photos.push_back(entry.path());
+    // Chessboards among them (left*/right* calibration shots, chessboard.png, board.jpg): dark
+    // squares on light ones, the closest natural look-alike of a small marker.
+    if (ext == ".jpg" || ext == ".png") photos.push_back(entry.path());
   }
   std::sort(photos.begin(), photos.end());
   ASSERT_GE(photos.size(), 10u);

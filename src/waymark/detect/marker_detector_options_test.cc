@@ -2,6 +2,7 @@
 #include <waymark/detect/marker_detector.h>
 
 #include <string>
+#include <string_view>
 
 #include <gtest/gtest.h>
 #include <opencv2/core.hpp>
@@ -22,6 +23,33 @@ std::string complaint(const MarkerDetectorOptions& options) {
 }
 
 TEST(MarkerDetectorOptions, DefaultsAreValid) { EXPECT_EQ(complaint({}), ""); }
+
+// By default a family is corrected up to its bound unless that lets over 2 % of random codes
+// decode; a max_bit_errors that is set is taken as given, within the bound.
+TEST(MarkerDetectorOptions, DefaultBitErrorsStopWhereClutterWouldDecode) {
+  const MarkerDetectorOptions defaults;
+  EXPECT_EQ(defaults.bit_errors_for(marker_family("apriltag_36h11")), 5);
+  EXPECT_EQ(defaults.bit_errors_for(marker_family("aruco_6x6_250")), 5);
+  EXPECT_EQ(defaults.bit_errors_for(marker_family("apriltag_25h9")), 3);  // 4 bits: 6.4 %
+  EXPECT_EQ(defaults.bit_errors_for(marker_family("aruco_4x4_250")), 0);  // 1 bit: 26 %
+  EXPECT_EQ(defaults.bit_errors_for(marker_family("apriltag_16h5")), 0);  // 1 bit: 3.1 %
+  for (const std::string_view name : marker_family_names()) {
+    const MarkerFamily& family = marker_family(name);
+    const int bits = defaults.bit_errors_for(family);
+    EXPECT_LE(bits, family.max_correctable_bits()) << name;
+    if (bits > 0) {
+      EXPECT_LE(family.random_match_fraction(bits), 0.02) << name;
+    }
+    if (bits < family.max_correctable_bits()) {
+      EXPECT_GT(family.random_match_fraction(bits + 1), 0.02) << name;
+    }
+  }
+  MarkerDetectorOptions set;
+  set.max_bit_errors = 1;
+  EXPECT_EQ(set.bit_errors_for(marker_family("aruco_4x4_250")), 1);
+  EXPECT_EQ(set.bit_errors_for(marker_family("apriltag_36h11")), 1);
+  EXPECT_EQ(set.bit_errors_for(marker_family("aruco_4x4_1000")), 0);
+}
 
 TEST(MarkerDetectorOptions, BadFieldsAreNamed) {
   MarkerDetectorOptions o;

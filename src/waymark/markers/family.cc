@@ -1,6 +1,7 @@
 #include <waymark/markers/family.h>
 
 #include <algorithm>
+#include <cmath>
 #include <string>
 
 #include <waymark/core/error.h>
@@ -128,6 +129,17 @@ std::uint64_t MarkerFamily::code(int id) const {
         std::to_string(code_count()) + " ids (0.." + std::to_string(code_count() - 1) + ")");
   }
   return codes_[static_cast<std::size_t>(id)];
+}
+
+double MarkerFamily::random_match_fraction(int bits) const {
+  // Codes within `bits` of one code: sum over k <= bits of C(bit_count, k).
+  double within = 0;
+  double choose = 1;  // C(bit_count, k)
+  for (int k = 0; k <= std::min(bits, bit_count_); ++k) {
+    within += choose;
+    choose = choose * (bit_count_ - k) / (k + 1);
+  }
+  return std::min(1.0, 4.0 * code_count() * within / std::ldexp(1.0, bit_count_));
 }
 
 std::uint64_t MarkerFamily::rotate(std::uint64_t code, int quarter_turns) const {

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <bit>
+#include <cmath>
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -165,6 +166,18 @@ TEST(MarkerFamily, CorrectableBitsAreHalfTheDistance) {
   EXPECT_EQ(marker_family("apriltag_52h13").max_correctable_bits(), 6);
   EXPECT_EQ(marker_family("aruco_4x4_1000").max_correctable_bits(), 0);
   EXPECT_EQ(marker_family("aruco_original").max_correctable_bits(), 0);
+}
+
+// Ids x 4 rotations x the codes within `bits` of each, over all 2^bits codes, at most 1.
+TEST(MarkerFamily, RandomMatchFractionCountsTheCodesWithinReach) {
+  const MarkerFamily& small = marker_family("aruco_4x4_250");
+  EXPECT_DOUBLE_EQ(small.random_match_fraction(0), 4.0 * 250 / 65536);
+  EXPECT_DOUBLE_EQ(small.random_match_fraction(1), 4.0 * 250 * (1 + 16) / 65536);
+  EXPECT_DOUBLE_EQ(small.random_match_fraction(2), 1.0);  // 2.09 by the union bound
+  EXPECT_DOUBLE_EQ(marker_family("apriltag_16h5").random_match_fraction(2),
+                   4.0 * 30 * (1 + 16 + 120) / 65536);
+  const double tag36 = marker_family("apriltag_36h11").random_match_fraction(5);
+  EXPECT_DOUBLE_EQ(tag36, 4.0 * 587 * (1 + 36 + 630 + 7140 + 58905 + 376992) / std::ldexp(1.0, 36));
 }
 
 TEST(MarkerFamily, ClassicLayoutsDropTheWhiteRing) {
