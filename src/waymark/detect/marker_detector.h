@@ -50,8 +50,8 @@ struct MarkerDetectorOptions {
   // noisy regions; higher skips more texture. Grey levels 1..255, default 20.
   int min_contrast_grey = 20;
   // Noise adaptation. The searched image's sensor noise is estimated on every call (a robust
-  // statistic of a 3x3 second difference on a 1-in-16 pixel subsample, about 0.1 ms at
-  // 1280x720). Where it exceeds a fifth of min_contrast_grey (4 grey levels by default), noise
+  // statistic of a 3x3 second difference on a 1-in-64 pixel subsample, about 0.4 M instructions
+  // at 1280x720). Where it exceeds a fifth of min_contrast_grey (4 grey levels by default), noise
   // alone would pass the threshold's contrast test almost everywhere and every speck would become
   // a contour, so the searched image is Gaussian-smoothed with a sigma proportional to the noise
   // (about 1.1 px at 10 grey levels, at most 3 px) before thresholding. Refinement and cell
@@ -137,9 +137,9 @@ class MarkerDetector {
 // natural backgrounds, 10 frames per size bucket (printed-square side 10..300 px); detected
 // markers and median time per frame over the buckets.
 //   decimation  640x480               1280x720              1920x1080
-//   1           94-100 %, 1.1-1.9 ms  94-100 %, 1.5-3.2 ms  95-100 %, 3.4-4.7 ms
-//   2           0.6-1.3 ms            1.1-2.3 ms            2.3-3.4 ms
-//   4           0.3-0.8 ms            0.5-1.3 ms            1.7-2.4 ms
+//   1           94-100 %, 1.0-1.8 ms  94-100 %, 1.5-3.0 ms  95-100 %, 3.5-4.7 ms
+//   2           0.6-1.2 ms            1.1-2.1 ms            2.2-3.3 ms
+//   4           0.2-0.9 ms            0.5-1.3 ms            1.7-3.1 ms
 // Decimation 2 finds every marker from about 20 px (10-14 px: 9-22 %, 14-20 px: 66-78 %),
 // decimation 4 from about 60 px (30-60 px: 70-82 %, 20-30 px: 17-32 %).
 // Decimation loses the smallest markers first; corner accuracy is the same at every setting.
