@@ -74,7 +74,8 @@ double mean_side(const Quad& quad) {
   return sum / 4;
 }
 
-// The default correction stops where more random codes than this would decode (max_bit_errors).
+// By default neither the correction nor the uncertain cells of a reading may let more random
+// codes than this decode (max_bit_errors).
 constexpr double kMaxRandomMatchFraction = 0.02;
 
 }  // namespace
@@ -174,7 +175,8 @@ std::optional<Found> MarkerDetector::Impl::read_quad(const cv::Mat& gray,
                                                      const internal::QuadCandidate& quad,
                                                      double noise_grey) const {
   const internal::DecodeLimits limits{options.max_border_error_fraction,
-                                      0.5 * options.min_contrast_grey};
+                                      0.5 * options.min_contrast_grey,
+                                      options.max_bit_errors < 0 ? kMaxRandomMatchFraction : 1.0};
   std::optional<Found> best;
   for (const Layout& layout : layouts) {
     if (layout.dark_inside != quad.dark_inside) continue;

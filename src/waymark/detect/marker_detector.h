@@ -34,7 +34,10 @@ struct MarkerDetectorOptions {
   // family configured on opencv-doc's 579 jpg photos and figures). By default the 4x4 ArUco
   // families and apriltag_16h5 are read without correction, aruco_5x5_1000 with 1 bit,
   // aruco_5x5_100 and apriltag_circle21h7 with 2, apriltag_25h9 with 3; all others with their full
-  // bound (apriltag_36h11: 5 bits, 1.5 %). bit_errors_for() gives the bound in force.
+  // bound (apriltag_36h11: 5 bits, 1.5 %). bit_errors_for() gives the bound in force. Under the
+  // default a reading is also refused when its uncertain cells, counted as erasures, bring it
+  // over the same 2 % (aruco_4x4_50 with 3 of 16 cells uncertain: 2.4 %; a reading with no
+  // correction and no uncertain cell is always taken).
   int max_bit_errors = -1;
   // Speed/range knob: quads are searched on the image shrunk by this factor (area averaging),
   // then every corner is refined and every cell sampled on the full-resolution image, so corner

@@ -78,5 +78,20 @@ TEST(MarkerDetectorFalsePositives, NoneOnNaturalPhotos) {
   }
 }
 
+// A 9 px patch of a screenshot in opencv-doc's html folder read as aruco_4x4_50 id 17 with no
+// correction but 3 of its 16 cells uncertain: codes that match with 3 erasures are 2.4 % of all.
+TEST(MarkerDetectorFalsePositives, NoneWhereOnlyUncertainCellsMakeTheCode) {
+  const std::filesystem::path path =
+      "/usr/share/doc/opencv-doc/opencv4/html/SuccessVisualStudioWindows.jpg";
+  if (!std::filesystem::exists(path)) {
+    GTEST_SKIP() << path << " is missing: install the opencv-doc package to run this test";
+  }
+  const cv::Mat gray = cv::imread(path.string(), cv::IMREAD_GRAYSCALE);
+  ASSERT_FALSE(gray.empty());
+  const std::vector<MarkerDetection> detections =
+      MarkerDetector(all_families()).detect(view_of(gray));
+  EXPECT_TRUE(detections.empty()) << describe(detections);
+}
+
 }  // namespace
 }  // namespace waymark

@@ -131,15 +131,17 @@ std::uint64_t MarkerFamily::code(int id) const {
   return codes_[static_cast<std::size_t>(id)];
 }
 
-double MarkerFamily::random_match_fraction(int bits) const {
-  // Codes within `bits` of one code: sum over k <= bits of C(bit_count, k).
+double MarkerFamily::random_match_fraction(int bits, int erased) const {
+  // Codes matching one code: 2^erased for the unread bits, times sum over k <= bits of
+  // C(read, k) for the errors among the read ones.
+  const int read = bit_count_ - std::clamp(erased, 0, bit_count_);
   double within = 0;
-  double choose = 1;  // C(bit_count, k)
-  for (int k = 0; k <= std::min(bits, bit_count_); ++k) {
+  double choose = 1;  // C(read, k)
+  for (int k = 0; k <= std::min(bits, read); ++k) {
     within += choose;
-    choose = choose * (bit_count_ - k) / (k + 1);
+    choose = choose * (read - k) / (k + 1);
   }
-  return std::min(1.0, 4.0 * code_count() * within / std::ldexp(1.0, bit_count_));
+  return std::min(1.0, 4.0 * code_count() * within / std::ldexp(1.0, read));
 }
 
 std::uint64_t MarkerFamily::rotate(std::uint64_t code, int quarter_turns) const {

@@ -87,10 +87,11 @@ class MarkerFamily {
   // than to any other, so correction is unambiguous.
   int max_correctable_bits() const { return min_hamming_ > 0 ? (min_hamming_ - 1) / 2 : 0; }
   // The fraction of all bit_count()-bit codes within `bits` bit errors of some id in some
-  // rotation (an upper bound: the union over ids and rotations, at most 1): how often a random
+  // rotation, with `erased` of the bits unread (either value matches; the errors are counted on
+  // the others). An upper bound (the union over ids and rotations), at most 1: how often a random
   // pattern, such as clutter sampled as a grid, reads as a marker with that much correction.
   // aruco_4x4_250: 1.5 % with 0 bits, 26 % with 1; apriltag_36h11: 1.5 % with 5.
-  double random_match_fraction(int bits) const;
+  double random_match_fraction(int bits, int erased = 0) const;
 
   // Side of the printed square in cells.
   int grid_cells() const { return grid_cells_; }

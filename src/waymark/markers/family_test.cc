@@ -176,6 +176,10 @@ TEST(MarkerFamily, RandomMatchFractionCountsTheCodesWithinReach) {
   EXPECT_DOUBLE_EQ(small.random_match_fraction(2), 1.0);  // 2.09 by the union bound
   EXPECT_DOUBLE_EQ(marker_family("apriltag_16h5").random_match_fraction(2),
                    4.0 * 30 * (1 + 16 + 120) / 65536);
+  // Erased bits match either way: 2^erased as many codes, the errors counted on the rest.
+  EXPECT_DOUBLE_EQ(marker_family("aruco_4x4_50").random_match_fraction(0, 3), 4.0 * 50 * 8 / 65536);
+  EXPECT_DOUBLE_EQ(marker_family("apriltag_36h11").random_match_fraction(4, 2),
+                   4.0 * 587 * (1 + 34 + 561 + 5984 + 46376) / std::ldexp(1.0, 34));
   const double tag36 = marker_family("apriltag_36h11").random_match_fraction(5);
   EXPECT_DOUBLE_EQ(tag36, 4.0 * 587 * (1 + 36 + 630 + 7140 + 58905 + 376992) / std::ldexp(1.0, 36));
 }

@@ -156,6 +156,12 @@ std::optional<DecodedCells> FamilyDecoder::read_cells(const CellGreys& greys,
   // apart with t errors and e erasures only while 2 t + e < d. Lettering, grids and other
   // marker-like clutter fall through here, as their "cells" straddle edges.
   if (2 * match->hamming + uncertain >= std::max(1, fam.min_hamming())) return std::nullopt;
+  // On a small dense family even an unambiguous reading is one that clutter often gives. A
+  // reading without corrections or uncertain cells is always taken: that rate is the family's own.
+  if ((match->hamming > 0 || uncertain > 0) &&
+      fam.random_match_fraction(match->hamming, uncertain) > limits.max_random_match_fraction) {
+    return std::nullopt;
+  }
   return DecodedCells{*match, margin, levels};
 }
 

@@ -20,6 +20,10 @@ struct DecodeLimits {
   double max_reference_error_fraction = 0.2;
   // Least white-minus-black difference of the fitted levels at the marker centre, grey levels.
   double min_contrast_grey = 10;
+  // A reading with corrected bits or uncertain cells is refused when random codes would read as
+  // some id with as many (the uncertain cells as erasures) more often than this
+  // (MarkerFamily::random_match_fraction).
+  double max_random_match_fraction = 1;
 };
 
 struct DecodedCells {
