@@ -7,13 +7,8 @@
 // (MarkerFamily::read_code). If the marker appears turned by r quarter turns counter-clockwise,
 // the sampled code is family.rotate(family.code(id), r); the lookup returns that id and r.
 //
-// Speed: every code is stored in its four rotations and found by multi-index hashing (Norouzi,
-// Punjani, Fleet, "Fast Search in Hamming Space with Multi-Index Hashing", CVPR 2012): the code's
-// low bits are cut into m disjoint chunks; a code within max_bits errors has at most max_bits / m
-// errors in at least one chunk, so only the entries whose chunk value lies that close to the
-// query's are compared. m and the chunk width are chosen per family and max_bits to touch the
-// fewest entries; where no split beats it (small families, many errors) the lookup scans all
-// entries instead.
+// Speed: every code is stored in its four rotations and found by multi-index hashing
+// (internal/hamming_index.h).
 
 #include <array>
 #include <cstdint>
@@ -21,6 +16,7 @@
 #include <vector>
 
 #include <waymark/markers/family.h>
+#include <waymark/markers/internal/hamming_index.h>
 
 namespace waymark {
 
@@ -58,32 +54,10 @@ class CodeLookup {
   const MarkerFamily& family() const { return *family_; }
 
  private:
-  struct Best {
-    bool found = false;
-    int distance = 0;
-    std::uint32_t entry = 0;
-  };
-  void plan_index();
-  void build_index();
-  void consider(std::uint32_t entry, std::uint64_t sampled_code, Best& best) const;
-  // Visits the buckets of `chunk` within `flips_left` bit flips of `value`, flipping bits from
-  // `first_bit` on.
-  void probe(int chunk, std::uint64_t value, int first_bit, int flips_left,
-             std::uint64_t sampled_code, Best& best) const;
-
   const MarkerFamily* family_;
   int max_bits_;
   // Entry e is code id e / 4 turned by e % 4 quarter turns.
-  std::vector<std::uint64_t> entry_codes_;
-  // The multi-index; chunks_ == 0 means scanning. Chunk c covers bits [c * chunk_bits_,
-  // (c + 1) * chunk_bits_) from the least significant bit and is searched within chunk_radius_
-  // bits; chunk_entries_[c] lists the entries sorted by that chunk's value, chunk_starts_[c][v] is
-  // where value v begins.
-  int chunks_ = 0;
-  int chunk_bits_ = 0;
-  int chunk_radius_ = 0;
-  std::vector<std::vector<std::uint32_t>> chunk_starts_;
-  std::vector<std::vector<std::uint32_t>> chunk_entries_;
+  internal::HammingIndex index_;
 };
 
 // The quad's corners (clockwise on screen, the first assumed top-left when sampling) reordered to

@@ -24,6 +24,8 @@ MarkerCellKind kind_of(char c, std::string_view name) {
       return MarkerCellKind::kWhite;
     case 'd':
       return MarkerCellKind::kData;
+    case 'x':
+      return MarkerCellKind::kEither;
     default:
       bad_table(name, std::string("unknown cell map character '") + c + "'");
   }
@@ -97,6 +99,29 @@ MarkerFamily::MarkerFamily(const internal::FamilyTable& table)
   if (std::count(cell_kinds_.begin(), cell_kinds_.end(), MarkerCellKind::kData) != bit_count_) {
     bad_table(name_, "a data cell holds no bit");
   }
+  bool outer_ring_black = true;
+  for (int y = 0; y < w; ++y) {
+    for (int x = 0; x < w; ++x) {
+      const MarkerCellKind kind = cell_kind(MarkerCell{x, y});
+      const bool on_ring = x == 0 || y == 0 || x == w - 1 || y == w - 1;
+      if (on_ring && kind != MarkerCellKind::kBlack) outer_ring_black = false;
+      if (kind != MarkerCellKind::kData) {
+        reference_cells_.push_back(ReferenceCell{MarkerCell{x, y}, kind == MarkerCellKind::kWhite,
+                                                 kind == MarkerCellKind::kEither});
+      }
+    }
+  }
+  if (outer_ring_black) {
+    for (int i = -1; i <= w; ++i) {
+      reference_cells_.push_back(ReferenceCell{MarkerCell{i, -1}, true});
+      reference_cells_.push_back(ReferenceCell{MarkerCell{i, w}, true});
+      if (i >= 0 && i < w) {
+        reference_cells_.push_back(ReferenceCell{MarkerCell{-1, i}, true});
+        reference_cells_.push_back(ReferenceCell{MarkerCell{w, i}, true});
+      }
+    }
+  }
+  if (reference_cells_.size() > kMaxReferenceCells) bad_table(name_, "too many reference cells");
   const std::uint64_t too_wide = bit_count_ == 64 ? 0 : ~std::uint64_t{0} << bit_count_;
   for (const std::uint64_t code : codes_) {
     if ((code & too_wide) != 0) bad_table(name_, "a code has more bits than the family");

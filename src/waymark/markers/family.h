@@ -62,8 +62,21 @@ struct MarkerCell {
   friend bool operator==(const MarkerCell&, const MarkerCell&) = default;
 };
 
-// What the printed grid holds at a cell.
-enum class MarkerCellKind { kBlack, kWhite, kData };
+// What the printed grid holds at a cell. kEither: printed black (as libapriltag's
+// apriltag_to_image draws it) but read as either colour, because other prints of the same marker
+// leave it white: the tagCircle cells outside the circle, transparent in AprilTag's apriltag-imgs
+// PNGs and white in ViSP's renders.
+enum class MarkerCellKind { kBlack, kWhite, kData, kEither };
+
+// A cell whose colour is known before the code is read: a fixed cell of the grid, or a cell of
+// the quiet-zone ring just outside it (x or y = -1 or grid_cells()). `either` marks the kEither
+// cells: all of them show one colour, black (`white` false, as printed) or all white, so their
+// colour is known once most of them are seen.
+struct ReferenceCell {
+  MarkerCell cell;
+  bool white = false;
+  bool either = false;
+};
 
 // Which side of the border square's edge is dark.
 enum class BorderPolarity {
@@ -73,6 +86,10 @@ enum class BorderPolarity {
 
 class MarkerFamily {
  public:
+  // No family has more reference cells than this (apriltag_circle49h12 and the 7x7 ArUco
+  // families have the most: 72).
+  static constexpr std::size_t kMaxReferenceCells = 128;
+
   // Families come from marker_family(); this constructor checks a generated table.
   explicit MarkerFamily(const internal::FamilyTable& table);
 
@@ -102,6 +119,12 @@ class MarkerFamily {
   // The bit a data cell holds, or -1 for a fixed cell.
   int bit_at(MarkerCell cell) const { return cell_bits_[cell_index(cell)]; }
 
+  // The cells that tell a marker of this family from other patterns: every fixed cell of the
+  // grid in row-major order (kEither cells marked `either`), then, where the printed square ends
+  // in a black ring (ArUco, classic AprilTag), the ring of quiet-zone cells around it, which must
+  // be light: that is what tells a marker from a dark patch of texture.
+  std::span<const ReferenceCell> reference_cells() const { return reference_cells_; }
+
   // The detectable border square inside the printed square (see the file comment).
   int border_offset_cells() const { return border_offset_cells_; }
   int border_side_cells() const { return border_side_cells_; }
@@ -118,6 +141,7 @@ class MarkerFamily {
     const std::size_t index = cell_index(cell);
     switch (cell_kinds_[index]) {
       case MarkerCellKind::kBlack:
+      case MarkerCellKind::kEither:
         return false;
       case MarkerCellKind::kWhite:
         return true;
@@ -172,6 +196,7 @@ class MarkerFamily {
   std::vector<MarkerCell> bit_cells_;
   std::vector<MarkerCellKind> cell_kinds_;  // row-major, grid_cells_^2
   std::vector<int> cell_bits_;              // row-major, -1 for fixed cells
+  std::vector<ReferenceCell> reference_cells_;
   // source_bit_[r - 1][j]: the bit of the original code that bit j reads after r quarter turns.
   std::vector<int> source_bit_[3];
 };

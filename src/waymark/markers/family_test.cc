@@ -222,7 +222,26 @@ TEST(MarkerFamily, ReversedBordersKeepTheOuterDataRing) {
   EXPECT_EQ(circle.grid_cells(), 11);
   EXPECT_EQ(circle.border_offset_cells(), 3);
   EXPECT_EQ(circle.border_side_cells(), 5);
-  EXPECT_EQ(circle.cell_kind({0, 0}), MarkerCellKind::kBlack);  // outside the circle
+  // Outside the circle: printed black, all white in other prints of the same tag.
+  EXPECT_EQ(circle.cell_kind({0, 0}), MarkerCellKind::kEither);
+  EXPECT_FALSE(circle.is_white(circle.code(0), {0, 0}));
+  EXPECT_EQ(circle.cell_kind({2, 2}), MarkerCellKind::kBlack);  // the ring around the border
+  int either = 0;
+  for (const ReferenceCell& r : circle.reference_cells()) {
+    EXPECT_EQ(r.either, circle.cell_kind(r.cell) == MarkerCellKind::kEither);
+    either += r.either ? 1 : 0;
+  }
+  EXPECT_EQ(either, 32);
+  // Only the circles have such cells.
+  for (const std::string_view name : marker_family_names()) {
+    const MarkerFamily& family = marker_family(name);
+    if (name.find("circle") != std::string_view::npos) continue;
+    for (int y = 0; y < family.grid_cells(); ++y) {
+      for (int x = 0; x < family.grid_cells(); ++x) {
+        EXPECT_NE(family.cell_kind({x, y}), MarkerCellKind::kEither) << name;
+      }
+    }
+  }
 
   EXPECT_EQ(marker_family("apriltag_52h13").grid_cells(), 10);
   EXPECT_EQ(marker_family("apriltag_custom48h12").grid_cells(), 10);

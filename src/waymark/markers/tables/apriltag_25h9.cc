@@ -22,7 +22,8 @@
 namespace waymark::internal::tables::apriltag_25h9 {
 namespace {
 
-// Printed grid, top row first: '#' black, '.' white, 'd' data bit.
+// Printed grid, top row first: '#' black, '.' white, 'd' data bit, 'x' printed black,
+// either colour when read (outside a tagCircle's circle).
 constexpr std::string_view kCellMap =
     "#######"
     "#ddddd#"

@@ -21,17 +21,18 @@
 namespace waymark::internal::tables::apriltag_circle21h7 {
 namespace {
 
-// Printed grid, top row first: '#' black, '.' white, 'd' data bit.
+// Printed grid, top row first: '#' black, '.' white, 'd' data bit, 'x' printed black,
+// either colour when read (outside a tagCircle's circle).
 constexpr std::string_view kCellMap =
-    "###ddd###"
-    "#########"
-    "##.....##"
+    "xxxdddxxx"
+    "x#######x"
+    "x#.....#x"
     "d#.ddd.#d"
     "d#.ddd.#d"
     "d#.ddd.#d"
-    "##.....##"
-    "#########"
-    "###ddd###";
+    "x#.....#x"
+    "x#######x"
+    "xxxdddxxx";
 
 // Cell (x, y) of bit i; bit 0 is the code's most significant bit.
 constexpr TableCell kBitCells[] = {

@@ -24,19 +24,20 @@
 namespace waymark::internal::tables::apriltag_circle49h12 {
 namespace {
 
-// Printed grid, top row first: '#' black, '.' white, 'd' data bit.
+// Printed grid, top row first: '#' black, '.' white, 'd' data bit, 'x' printed black,
+// either colour when read (outside a tagCircle's circle).
 constexpr std::string_view kCellMap =
-    "####ddd####"
-    "##ddddddd##"
-    "#d#######d#"
-    "#d#.....#d#"
+    "xxxxdddxxxx"
+    "xxdddddddxx"
+    "xd#######dx"
+    "xd#.....#dx"
     "dd#.ddd.#dd"
     "dd#.ddd.#dd"
     "dd#.ddd.#dd"
-    "#d#.....#d#"
-    "#d#######d#"
-    "##ddddddd##"
-    "####ddd####";
+    "xd#.....#dx"
+    "xd#######dx"
+    "xxdddddddxx"
+    "xxxxdddxxxx";
 
 // Cell (x, y) of bit i; bit 0 is the code's most significant bit.
 constexpr TableCell kBitCells[] = {

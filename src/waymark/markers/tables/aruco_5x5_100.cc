@@ -21,7 +21,8 @@
 namespace waymark::internal::tables::aruco_5x5_100 {
 namespace {
 
-// Printed grid, top row first: '#' black, '.' white, 'd' data bit.
+// Printed grid, top row first: '#' black, '.' white, 'd' data bit, 'x' printed black,
+// either colour when read (outside a tagCircle's circle).
 constexpr std::string_view kCellMap =
     "#######"
     "#ddddd#"

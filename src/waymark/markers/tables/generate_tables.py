@@ -54,6 +54,10 @@ EXTRA_PROVENANCE = {
 }
 
 BLACK, WHITE, DATA = "#", ".", "d"
+# Printed black by libapriltag's apriltag_to_image but transparent (white on paper) in the
+# apriltag-imgs PNGs and in ViSP's renders: the tagCircle cells outside the circle, outside the
+# black ring around the border square. A detector must accept either colour there.
+EITHER = "x"
 
 
 class TableError(Exception):
@@ -104,6 +108,15 @@ def apriltag_layout(d):
             raise TableError(f"{d['name']}: bit cell ({x}, {y}) is outside the grid or repeated")
         cells[y][x] = DATA
         bits.append((x, y))
+    if reversed_border:
+        # Fixed cells beyond the black ring around the white one (only the tagCircle families
+        # have them) are the ones the circle leaves out.
+        black_at, black_end = ring_at - 1, ring_end + 1
+        for y in range(total):
+            for x in range(total):
+                beyond = not (black_at <= x <= black_end and black_at <= y <= black_end)
+                if beyond and cells[y][x] == BLACK:
+                    cells[y][x] = EITHER
     # Outer rings that are all white paper are quiet zone, not part of the printed square
     # (the classic families' white ring); a ring that holds data bits is kept.
     crop = 0
@@ -207,7 +220,8 @@ def family_source(name, file_stem, d, codes, layout):
         f"namespace waymark::internal::tables::{name} {{",
         "namespace {",
         "",
-        "// Printed grid, top row first: '#' black, '.' white, 'd' data bit.",
+        "// Printed grid, top row first: '#' black, '.' white, 'd' data bit, 'x' printed black,",
+        "// either colour when read (outside a tagCircle's circle).",
         "constexpr std::string_view kCellMap =",
     ]
     out += [f"    {cxx_string(''.join(row))}" for row in cells]
