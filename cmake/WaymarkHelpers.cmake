@@ -37,11 +37,13 @@ function(waymark_add_module name)
     FILES_MATCHING PATTERN "*.h" PATTERN "*_test.h" EXCLUDE)
 endfunction()
 
-# waymark_add_test(MODULE FILE [DEPENDS ...]): one gtest executable per test file, registered
-# as one ctest named module/file (STYLE.md). One process per file rather than per test case:
-# every process pays OpenCV's start-up, which dominates under the sanitizers.
+# waymark_add_test(MODULE FILE [EXHAUSTIVE] [DEPENDS ...]): one gtest executable per test file,
+# registered as one ctest named module/file (STYLE.md). One process per file rather than per test
+# case: every process pays OpenCV's start-up, which dominates under the sanitizers. EXHAUSTIVE
+# labels a test that goes through every code of every family (minutes under the sanitizers,
+# which it would only repeat on the paths the other tests take): `ctest -LE exhaustive` skips it.
 function(waymark_add_test module file)
-  cmake_parse_arguments(ARG "" "" "DEPENDS" ${ARGN})
+  cmake_parse_arguments(ARG "EXHAUSTIVE" "" "DEPENDS" ${ARGN})
   get_filename_component(stem ${file} NAME_WE)
   set(target test_${module}_${stem})
   add_executable(${target} ${file})
@@ -49,4 +51,7 @@ function(waymark_add_test module file)
   waymark_set_compile_options(${target})
   target_compile_definitions(${target} PRIVATE WAYMARK_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   add_test(NAME ${module}/${stem} COMMAND ${target})
+  if(ARG_EXHAUSTIVE)
+    set_tests_properties(${module}/${stem} PROPERTIES LABELS exhaustive)
+  endif()
 endfunction()

@@ -230,6 +230,10 @@ std::optional<Found> MarkerDetector::Impl::read_quad(const cv::Mat& gray,
       }
       if (unrefined && !pattern_fitted) continue;
       const Quad printed = fitted.map_square(layout.cells);
+      // The search finds quads down to the smallest border square of any configured family, so a
+      // pattern inside a larger marker can read as a smaller family's marker below the size
+      // asked for (a 4x4 ArUco code in apriltag_52h13's data at under a pixel per cell).
+      if (mean_side(printed) < options.min_side_px) continue;
       Found found;
       found.family_index = index;
       found.detection.family = &decoders[index].family();

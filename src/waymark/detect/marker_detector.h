@@ -38,6 +38,17 @@ struct MarkerDetectorOptions {
   // default a reading is also refused when its uncertain cells, counted as erasures, bring it
   // over the same 2 % (aruco_4x4_50 with 3 of 16 cells uncertain: 2.4 %; a reading with no
   // correction and no uncertain cell is always taken).
+  // Markers of other families. The minimum distances say nothing about codes that other
+  // families were designed to make: 16 DICT_6X6_1000 codes lie within 36h11's 5 bits of a turned
+  // 36h11 code, apriltag_circle49h12 carries apriltag_41h12's rings around the same border square.
+  // So whatever the bound, a reading is refused when the print of a marker of any other built-in
+  // family (configured or not) explains its cells at least as well as the id read
+  // (markers/foreign_codes.h); a marker of another family then reads as one of these only when
+  // at least half of the cells that tell the two apart are misread, and the defaults need no
+  // lowering for families that share a frame. And a corrected reading counts its wrong reference
+  // cells (border, quiet zone) as uncertain ones: damage there and corrected bits together are
+  // what parts of other markers look like. Every code of all 28 families, drawn in each of its
+  // four turns, reads as no other family's marker (detect/marker_detector_cross_family_test).
   int max_bit_errors = -1;
   // Speed/range knob: quads are searched on the image shrunk by this factor (area averaging),
   // then every corner is refined and every cell sampled on the full-resolution image, so corner
@@ -65,8 +76,9 @@ struct MarkerDetectorOptions {
   // (the behaviour of earlier versions), e.g. for markers of a pixel or two per cell in noise,
   // which smoothing can merge into their surroundings. Default true.
   bool adapt_to_noise = true;
-  // Smallest printed-square side searched, full-resolution pixels. Raise it to skip small clutter
-  // (faster on textured scenes) when markers are known to be large. Default 8, at least 4.
+  // Smallest printed-square side searched and reported (the mean of its four sides),
+  // full-resolution pixels. Raise it to skip small clutter (faster on textured scenes) when
+  // markers are known to be large. Default 8, at least 4.
   double min_side_px = 8;
   // Fraction of a family's fixed cells (its black border, white rings and the quiet-zone ring
   // around a black border) that may show the wrong colour, as where a hand or a cable covers part

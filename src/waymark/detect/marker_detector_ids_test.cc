@@ -3,54 +3,17 @@
 #include <waymark/detect/marker_detector.h>
 
 #include <algorithm>
-#include <cstring>
 #include <map>
 #include <string>
 
 #include <gtest/gtest.h>
-#include <opencv2/core.hpp>
+
+#include <waymark/detect/marker_sheets_test.h>
 
 namespace waymark {
 namespace {
 
 constexpr int kPxPerCell = 2;
-constexpr int kTilesPerRow = 64;
-
-struct Sheet {
-  cv::Mat gray;
-  std::map<int, std::array<Eigen::Vector2d, 4>> truth;  // id -> TL, TR, BR, BL
-};
-
-// Markers first_id .. first_id + count - 1, each with a quiet zone of one cell shared with its
-// neighbours.
-Sheet draw_sheet(const MarkerFamily& family, int first_id, int count) {
-  const int cells = family.grid_cells();
-  const int pitch = (cells + 1) * kPxPerCell;
-  const int rows = (count + kTilesPerRow - 1) / kTilesPerRow;
-  Sheet sheet;
-  sheet.gray = cv::Mat(rows * pitch + kPxPerCell, kTilesPerRow * pitch + kPxPerCell, CV_8UC1,
-                       cv::Scalar(255));
-  for (int i = 0; i < count; ++i) {
-    const int id = first_id + i;
-    const int ox = kPxPerCell + (i % kTilesPerRow) * pitch;
-    const int oy = kPxPerCell + (i / kTilesPerRow) * pitch;
-    const std::uint64_t code = family.code(id);
-    for (int y = 0; y < cells; ++y) {
-      for (int x = 0; x < cells; ++x) {
-        if (family.is_white(code, MarkerCell{x, y})) continue;
-        for (int r = 0; r < kPxPerCell; ++r) {
-          std::memset(sheet.gray.ptr<std::uint8_t>(oy + y * kPxPerCell + r) + ox + x * kPxPerCell,
-                      0, kPxPerCell);
-        }
-      }
-    }
-    const double side = cells * kPxPerCell;
-    const Eigen::Vector2d tl(ox - 0.5, oy - 0.5);
-    sheet.truth[id] = {tl, tl + Eigen::Vector2d(side, 0), tl + Eigen::Vector2d(side, side),
-                       tl + Eigen::Vector2d(0, side)};
-  }
-  return sheet;
-}
 
 TEST(MarkerDetectorIds, EveryIdOfEveryFamilyIsFoundWithItsCorners) {
   constexpr int kIdsPerSheet = 64 * 48;
@@ -65,8 +28,8 @@ TEST(MarkerDetectorIds, EveryIdOfEveryFamilyIsFoundWithItsCorners) {
     const MarkerFamily& family = marker_family(name);
     int found = 0;
     for (int first = 0; first < family.code_count(); first += kIdsPerSheet) {
-      const Sheet sheet =
-          draw_sheet(family, first, std::min(kIdsPerSheet, family.code_count() - first));
+      const test::MarkerSheet sheet = test::draw_marker_sheet(
+          family, first, std::min(kIdsPerSheet, family.code_count() - first), kPxPerCell);
       const std::vector<MarkerDetection> detections = detector.detect(view_of(sheet.gray));
       std::map<int, int> seen;
       for (const MarkerDetection& d : detections) {
@@ -89,6 +52,30 @@ TEST(MarkerDetectorIds, EveryIdOfEveryFamilyIsFoundWithItsCorners) {
       if (::testing::Test::HasFailure()) return;
     }
     EXPECT_EQ(found, family.code_count());
+  }
+}
+
+// AprilTag's apriltag-imgs PNGs and ViSP's renders leave a tagCircle's cells outside the circle
+// white, libapriltag's apriltag_to_image (and waymark's print) black: both read.
+TEST(MarkerDetectorIds, CircleTagsReadWithTheCellsOutsideTheCircleWhite) {
+  for (const std::string_view name : {"apriltag_circle21h7", "apriltag_circle49h12"}) {
+    SCOPED_TRACE(std::string(name));
+    const MarkerFamily& family = marker_family(name);
+    MarkerDetectorOptions options;
+    options.families = {std::string(name)};
+    const MarkerDetector detector(options);
+    const int count = std::min(family.code_count(), 64 * 16);
+    const test::MarkerSheet sheet =
+        test::draw_marker_sheet(family, 0, count, 3, 0, /*either_white=*/true);
+    std::map<int, int> seen;
+    for (const MarkerDetection& d : detector.detect(view_of(sheet.gray))) {
+      ASSERT_TRUE(sheet.truth.count(d.id)) << "unexpected id " << d.id;
+      ++seen[d.id];
+      for (int k = 0; k < 4; ++k) {
+        EXPECT_LT((d.corners_px[k] - sheet.truth.at(d.id)[k]).norm(), 0.5) << d.id;
+      }
+    }
+    EXPECT_EQ(static_cast<int>(seen.size()), count);
   }
 }
 

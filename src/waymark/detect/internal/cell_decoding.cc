@@ -30,63 +30,45 @@ bool shadow_like(const GreyLevels& levels, double centre, double min_contrast_gr
 }  // namespace
 
 FamilyDecoder::FamilyDecoder(const MarkerFamily& family, int max_bit_errors)
-    : lookup_(family, max_bit_errors) {
-  const int cells = family.grid_cells();
-  bool outer_ring_black = true;
-  for (int y = 0; y < cells; ++y) {
-    for (int x = 0; x < cells; ++x) {
-      const MarkerCellKind kind = family.cell_kind(MarkerCell{x, y});
-      const bool on_ring = x == 0 || y == 0 || x == cells - 1 || y == cells - 1;
-      if (on_ring && kind != MarkerCellKind::kBlack) outer_ring_black = false;
-      if (kind != MarkerCellKind::kData) {
-        references_.push_back(Reference{x, y, kind == MarkerCellKind::kWhite});
-      }
-    }
-  }
-  // Where the printed square ends in a black ring, the quiet zone around it must be light: that
-  // is what tells a marker from a dark patch of texture.
-  if (outer_ring_black) {
-    for (int i = -1; i <= cells; ++i) {
-      references_.push_back(Reference{i, -1, true});
-      references_.push_back(Reference{i, cells, true});
-      if (i >= 0 && i < cells) {
-        references_.push_back(Reference{-1, i, true});
-        references_.push_back(Reference{cells, i, true});
-      }
-    }
-  }
+    : lookup_(family, max_bit_errors), foreign_(family, max_bit_errors) {
   std::vector<Eigen::Vector2d> white_positions;
-  for (const Reference& r : references_) {
-    if (r.white) white_positions.emplace_back(r.x + 0.5, r.y + 0.5);
+  for (const ReferenceCell& r : references()) {
+    if (r.white) white_positions.emplace_back(r.cell.x + 0.5, r.cell.y + 0.5);
   }
   step_search_ = LightStepSearch(white_positions);
 }
 
 std::optional<FamilyDecoder::FittedLevels> FamilyDecoder::fit_reference_levels(
     const CellGreys& greys, const LightStep* step) const {
+  const MarkerFamily& fam = family();
   FittedLevels fitted;
   fitted.levels.step = step ? std::optional<LightStep>(*step) : std::nullopt;
-  std::vector<bool> use(references_.size(), true);
+  std::vector<bool> use(references().size(), true);
   std::vector<LevelSample> black_samples;
   std::vector<LevelSample> white_samples;
   for (int pass = 0; pass < 2; ++pass) {
     black_samples.clear();
     white_samples.clear();
-    for (std::size_t i = 0; i < references_.size(); ++i) {
-      if (!use[i]) continue;
-      const Reference& r = references_[i];
+    for (std::size_t i = 0; i < references().size(); ++i) {
+      const ReferenceCell& r = references()[i];
+      // A cell of either colour tells nothing of the levels.
+      if (!use[i] || r.either) continue;
       (r.white ? white_samples : black_samples)
-          .push_back(LevelSample{r.x + 0.5, r.y + 0.5, greys.at(r.x, r.y)});
+          .push_back(LevelSample{r.cell.x + 0.5, r.cell.y + 0.5, greys.at(r.cell.x, r.cell.y)});
     }
     if (!fit_level(black_samples, step, fitted.levels.black, fitted.levels.black_step) ||
         !fit_level(white_samples, step, fitted.levels.white, fitted.levels.white_step)) {
       return std::nullopt;
     }
+    for (std::size_t i = 0; i < references().size(); ++i) {
+      const ReferenceCell& r = references()[i];
+      fitted.colours[i] =
+          greys.at(r.cell.x, r.cell.y) > fitted.levels.threshold(r.cell.x + 0.5, r.cell.y + 0.5);
+    }
+    settle_either_cells(fam, fitted.colours);
     fitted.disagreeing = 0;
-    for (std::size_t i = 0; i < references_.size(); ++i) {
-      const Reference& r = references_[i];
-      const bool looks_white = greys.at(r.x, r.y) > fitted.levels.threshold(r.x + 0.5, r.y + 0.5);
-      use[i] = looks_white == r.white;
+    for (std::size_t i = 0; i < references().size(); ++i) {
+      use[i] = fitted.colours[i] == references()[i].white;
       if (!use[i]) ++fitted.disagreeing;
     }
     if (fitted.disagreeing == 0) break;
@@ -105,8 +87,9 @@ std::optional<DecodedCells> FamilyDecoder::decode(const CellGreys& greys,
   // is looked for only once the planes read a code, which keeps its search off the clutter.
   if (!decoded) return std::nullopt;
   std::vector<LevelSample> whites;
-  for (const Reference& r : references_) {
-    if (r.white) whites.push_back(LevelSample{r.x + 0.5, r.y + 0.5, greys.at(r.x, r.y)});
+  for (const ReferenceCell& r : references()) {
+    if (r.white)
+      whites.push_back(LevelSample{r.cell.x + 0.5, r.cell.y + 0.5, greys.at(r.cell.x, r.cell.y)});
   }
   const std::optional<LightStep> step = step_search_.find(whites, limits.min_contrast_grey);
   if (!step) return decoded;
@@ -125,7 +108,7 @@ std::optional<DecodedCells> FamilyDecoder::read_cells(const CellGreys& greys,
   const MarkerFamily& fam = family();
   const GreyLevels& levels = fitted.levels;
   if (fitted.disagreeing >
-      limits.max_reference_error_fraction * static_cast<double>(references_.size())) {
+      limits.max_reference_error_fraction * static_cast<double>(references().size())) {
     return std::nullopt;
   }
   const double centre = 0.5 * fam.grid_cells();
@@ -154,12 +137,23 @@ std::optional<DecodedCells> FamilyDecoder::read_cells(const CellGreys& greys,
   if (!match) return std::nullopt;
   // Cells near the threshold are read as erasures: a code of minimum distance d tells its ids
   // apart with t errors and e erasures only while 2 t + e < d. Lettering, grids and other
-  // marker-like clutter fall through here, as their "cells" straddle edges.
-  if (2 * match->hamming + uncertain >= std::max(1, fam.min_hamming())) return std::nullopt;
+  // marker-like clutter fall through here, as their "cells" straddle edges. A reading that
+  // corrects bits while reference cells show the wrong colour is of a damaged marker or of none,
+  // so those cells count as erasures too: parts of other markers fail here (the black ring of
+  // apriltag_41h12 with a row of its outer data cells, read as apriltag_36h10 with 4 bits
+  // corrected and 10 of 64 reference cells wrong), an occluded marker passes (opencv-doc's
+  // chocclusion.jpg, aruco_6x6_250 id 10: 3 bits, 2 reference cells).
+  const int erased = uncertain + (match->hamming > 0 ? fitted.disagreeing : 0);
+  if (2 * match->hamming + erased >= std::max(1, fam.min_hamming())) return std::nullopt;
   // On a small dense family even an unambiguous reading is one that clutter often gives. A
   // reading without corrections or uncertain cells is always taken: that rate is the family's own.
   if ((match->hamming > 0 || uncertain > 0) &&
       fam.random_match_fraction(match->hamming, uncertain) > limits.max_random_match_fraction) {
+    return std::nullopt;
+  }
+  // Another family's marker read in this family's cells: refused when its print explains the
+  // cells at least as well as the id read does (a tie is no evidence for either).
+  if (foreign_.rival(code, fitted.colours, match->hamming + fitted.disagreeing)) {
     return std::nullopt;
   }
   return DecodedCells{*match, margin, levels};

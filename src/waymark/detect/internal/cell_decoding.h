@@ -11,6 +11,7 @@
 #include <waymark/detect/internal/grey_levels.h>
 #include <waymark/markers/code_lookup.h>
 #include <waymark/markers/family.h>
+#include <waymark/markers/foreign_codes.h>
 
 namespace waymark::internal {
 
@@ -38,8 +39,9 @@ class FamilyDecoder {
   const MarkerFamily& family() const { return lookup_.family(); }
 
   // The match of `greys` (sampled with the quad's first corner as top-left), or nullopt when the
-  // reference cells or the contrast say it is no marker of this family or the code is too far
-  // from every id.
+  // reference cells or the contrast say it is no marker of this family, the code is too far
+  // from every id, or the cells lie at least as close to a marker of another built-in family
+  // (foreign_codes.h: counting the data and reference cells that differ).
   //
   // The threshold is the middle of the black and white levels (grey_levels.h) fitted to the black
   // and to the white reference cells: planes, so a light gradient across the marker does not flip
@@ -53,14 +55,11 @@ class FamilyDecoder {
   std::optional<DecodedCells> decode(const CellGreys& greys, const DecodeLimits& limits) const;
 
  private:
-  struct Reference {
-    int x = 0;
-    int y = 0;
-    bool white = false;
-  };
+  std::span<const ReferenceCell> references() const { return family().reference_cells(); }
   struct FittedLevels {
     GreyLevels levels;
-    int disagreeing = 0;  // reference cells of the wrong colour under the levels
+    ReferenceColours colours;  // the reference cells' colours under the levels, settled
+    int disagreeing = 0;       // reference cells of the wrong colour under the levels
   };
   // Levels fitted to the reference cells (with a step along `step` when given), then again
   // without those that disagree with the first fit.
@@ -73,8 +72,8 @@ class FamilyDecoder {
                                          const DecodeLimits& limits) const;
 
   CodeLookup lookup_;
-  std::vector<Reference> references_;
-  LightStepSearch step_search_;  // over the white references, in references_' order
+  ForeignCodes foreign_;
+  LightStepSearch step_search_;  // over the white references, in references()' order
 };
 
 }  // namespace waymark::internal
