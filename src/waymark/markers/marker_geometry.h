@@ -21,4 +21,12 @@ std::array<Eigen::Vector3d, 4> marker_corners_in_marker(double side_m);
 // 5/9 of the side.
 std::array<Eigen::Vector3d, 4> border_corners_in_marker(const MarkerFamily& family, double side_m);
 
+// The side of the family's border square (family.h) for a printed square of side
+// `printed_side_m`, and back: the one conversion between waymark's marker size and AprilTag 3's
+// tag size (width_at_border), so specs, labels and pose code agree. The two are equal for ArUco
+// and classic AprilTag; apriltag_41h12 printed 90 mm wide has a 50 mm border square. Metres both
+// ways; throws InvalidArgument unless the side given is positive and finite.
+double border_side_m(const MarkerFamily& family, double printed_side_m);
+double printed_side_m(const MarkerFamily& family, double border_side_m);
+
 }  // namespace waymark

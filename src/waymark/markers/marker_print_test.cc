@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <array>
 #include <cstdint>
+#include <string_view>
 #include <vector>
 
 #include <gtest/gtest.h>
@@ -211,6 +212,26 @@ TEST(MarkerGeometry, BorderSquareOfReversedBordersIsInside) {
   const auto classic = border_corners_in_marker(marker_family("apriltag_36h11"), 0.08);
   EXPECT_NEAR((classic[1] - Eigen::Vector3d(0.04, 0.04, 0)).norm(), 0, 1e-12);
   EXPECT_NEAR((classic[3] - Eigen::Vector3d(-0.04, -0.04, 0)).norm(), 0, 1e-12);
+}
+
+TEST(MarkerGeometry, BorderSideAndPrintedSideConvertBothWays) {
+  const MarkerFamily& tag41 = marker_family("apriltag_41h12");
+  EXPECT_DOUBLE_EQ(border_side_m(tag41, 0.09), 0.05);
+  EXPECT_DOUBLE_EQ(printed_side_m(tag41, 0.05), 0.09);
+  // The border square's side is what border_corners_in_marker spans.
+  const auto border = border_corners_in_marker(tag41, 0.09);
+  EXPECT_NEAR((border[1] - border[0]).norm(), border_side_m(tag41, 0.09), 1e-12);
+  for (const std::string_view name : marker_family_names()) {
+    const MarkerFamily& family = marker_family(name);
+    EXPECT_NEAR(printed_side_m(family, border_side_m(family, 0.08)), 0.08, 1e-15) << name;
+    if (family.border_polarity() == BorderPolarity::kBlackInside) {
+      EXPECT_DOUBLE_EQ(border_side_m(family, 0.08), 0.08) << name;
+    } else {
+      EXPECT_LT(border_side_m(family, 0.08), 0.08) << name;
+    }
+  }
+  EXPECT_THROW(border_side_m(tag41, 0), InvalidArgument);
+  EXPECT_THROW(printed_side_m(tag41, -0.05), InvalidArgument);
 }
 
 TEST(PrintMarker, RejectsBadArguments) {
