@@ -33,6 +33,9 @@
 //     grid, because its outer ring holds data bits outside the black border (apriltag_41h12: 9
 //     cells). Note that AprilTag's own tag size for these families is the border square
 //     (width_at_border), not this one: a 41h12 printed 90 mm wide has an AprilTag size of 50 mm.
+//     A marker spec takes that size as border=LENGTH (marker:apriltag_41h12:0:border=50mm is the
+//     90 mm marker; marker_spec.h), and border_side_m() / printed_side_m() of marker_geometry.h
+//     convert between the two.
 //   * tagCircle families: the square circumscribes the circle; the cells outside the circle are
 //     printed black as libapriltag's apriltag_to_image draws them (apriltag-imgs leaves them
 //     transparent: either way the square's side is the same).

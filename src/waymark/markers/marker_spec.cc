@@ -4,19 +4,35 @@
 
 #include <waymark/core/error.h>
 #include <waymark/core/units.h>
+#include <waymark/markers/marker_geometry.h>
 
 namespace waymark {
 namespace {
 
 constexpr std::string_view kMarkerForm =
-    "marker:FAMILY:ID:SIDE with SIDE the printed square's side with a unit, e.g. "
-    "marker:apriltag_36h11:0:80mm";
+    "marker:FAMILY:ID:SIDE with SIDE the printed square's side with a unit (80mm or "
+    "printed=80mm) or border=LENGTH, the border square's side as AprilTag 3 measures the tag, "
+    "e.g. marker:apriltag_36h11:0:80mm or marker:apriltag_41h12:0:border=50mm";
+
+constexpr std::string_view kPrintedKey = "printed";
+constexpr std::string_view kBorderKey = "border";
 
 }  // namespace
 
 std::string MarkerSpec::describe() const {
-  return "marker:" + std::string(family->name()) + ":" + std::to_string(id) + ":" +
-         format_length(side_m);
+  std::string side;
+  switch (side_form) {
+    case MarkerSideForm::kPlain:
+      side = format_length(side_m);
+      break;
+    case MarkerSideForm::kPrinted:
+      side = std::string(kPrintedKey) + "=" + format_length(side_m);
+      break;
+    case MarkerSideForm::kBorder:
+      side = std::string(kBorderKey) + "=" + format_length(border_side_m(*family, side_m));
+      break;
+  }
+  return "marker:" + std::string(family->name()) + ":" + std::to_string(id) + ":" + side;
 }
 
 MarkerSpec parse_marker_spec(std::string_view text) {
@@ -51,11 +67,29 @@ MarkerSpec parse_marker_spec(std::string_view text) {
                           std::to_string(parsed.family->code_count()) + " ids (0.." +
                           std::to_string(parsed.family->code_count() - 1) + ")");
   }
-  try {
-    parsed.side_m = parse_length_m(text.substr(third + 1));
-  } catch (const InvalidArgument& error) {
-    throw InvalidArgument("target '" + spec + "': " + error.what());
+  std::string_view side_text = text.substr(third + 1);
+  if (const std::size_t equals = side_text.find('='); equals != std::string_view::npos) {
+    const std::string_view key = side_text.substr(0, equals);
+    if (key == kPrintedKey) {
+      parsed.side_form = MarkerSideForm::kPrinted;
+    } else if (key == kBorderKey) {
+      parsed.side_form = MarkerSideForm::kBorder;
+    } else {
+      throw bad("the side '" + std::string(side_text) + "' starts with '" + std::string(key) +
+                "=', which is neither printed= nor border=");
+    }
+    side_text = side_text.substr(equals + 1);
+    if (side_text.empty()) throw bad("'" + std::string(key) + "=' has no length after it");
   }
+  double given_m = 0;
+  try {
+    given_m = parse_length_m(side_text);
+  } catch (const InvalidArgument& error) {
+    throw bad(error.what());
+  }
+  parsed.side_m = parsed.side_form == MarkerSideForm::kBorder
+                      ? printed_side_m(*parsed.family, given_m)
+                      : given_m;
   return parsed;
 }
 

@@ -33,6 +33,61 @@ TEST(MarkerSpec, ParsesFamilyIdAndSide) {
   EXPECT_DOUBLE_EQ(aruco.side_m, 0.2);
 }
 
+TEST(MarkerSpec, BorderSideOfReversedBordersGivesTheLargerPrintedSquare) {
+  // apriltag_41h12: AprilTag's tag size is the 5-cell border square of the 9-cell marker.
+  const MarkerSpec spec = parse_marker_spec("marker:apriltag_41h12:0:border=50mm");
+  EXPECT_EQ(spec.family->name(), "apriltag_41h12");
+  EXPECT_EQ(spec.side_form, MarkerSideForm::kBorder);
+  EXPECT_DOUBLE_EQ(spec.side_m, 0.09);
+  EXPECT_DOUBLE_EQ(parse_marker_spec("marker:apriltag_41h12:0:90mm").side_m, spec.side_m);
+  // apriltag_52h13: a 6-cell border square in 10 cells.
+  EXPECT_DOUBLE_EQ(parse_marker_spec("marker:apriltag_52h13:3:border=6cm").side_m, 0.1);
+}
+
+TEST(MarkerSpec, BorderSideOfArucoAndClassicAprilTagIsThePrintedSide) {
+  for (const char* family : {"apriltag_36h11", "aruco_6x6_250", "artag"}) {
+    const std::string prefix = std::string("marker:") + family + ":1:";
+    EXPECT_DOUBLE_EQ(parse_marker_spec(prefix + "border=80mm").side_m,
+                     parse_marker_spec(prefix + "80mm").side_m)
+        << family;
+    EXPECT_DOUBLE_EQ(parse_marker_spec(prefix + "printed=80mm").side_m, 0.08) << family;
+  }
+}
+
+TEST(MarkerSpec, DescribeRoundTripsTheFormWritten) {
+  for (const char* text :
+       {"marker:apriltag_41h12:0:90mm", "marker:apriltag_41h12:0:printed=90mm",
+        "marker:apriltag_41h12:0:border=50mm", "marker:apriltag_circle49h12:7:border=25mm",
+        "marker:apriltag_36h11:5:border=80mm", "marker:aruco_4x4_50:3:printed=1.2m"}) {
+    EXPECT_EQ(parse_marker_spec(text).describe(), text);
+  }
+  // Lengths come back in format_length's unit, the form unchanged.
+  const MarkerSpec inches = parse_marker_spec("marker:apriltag_custom48h12:2:border=1.5in");
+  EXPECT_EQ(inches.describe(), "marker:apriltag_custom48h12:2:border=38.1mm");
+  EXPECT_NEAR(parse_marker_spec(inches.describe()).side_m, inches.side_m, 1e-12);
+}
+
+TEST(MarkerSpec, BadSideFormsNameTheTextAndTheAcceptedForms) {
+  for (const char* text :
+       {"marker:apriltag_41h12:0:border=", "marker:apriltag_41h12:0:printed=",
+        "marker:apriltag_41h12:0:foo=50mm", "marker:apriltag_41h12:0:=50mm",
+        "marker:apriltag_41h12:0:border=50", "marker:apriltag_41h12:0:50",
+        "marker:apriltag_41h12:0:border=-50mm", "marker:apriltag_41h12:0:border=border=50mm"}) {
+    const std::string message = parse_error(text);
+    // Appended piecewise: g++ 12 warns falsely (-Wrestrict) on "'" + std::string.
+    std::string quoted = "target '";
+    quoted += text;
+    quoted += '\'';
+    EXPECT_NE(message.find(quoted), std::string::npos) << message;
+    EXPECT_NE(message.find("printed=80mm"), std::string::npos) << message;
+    EXPECT_NE(message.find("border=LENGTH"), std::string::npos) << message;
+  }
+  EXPECT_NE(parse_error("marker:apriltag_41h12:0:border=").find("'border=' has no length"),
+            std::string::npos);
+  EXPECT_NE(parse_error("marker:apriltag_41h12:0:foo=50mm").find("'foo='"), std::string::npos);
+  EXPECT_NE(parse_error("marker:apriltag_41h12:0:border=50").find("no unit"), std::string::npos);
+}
+
 TEST(MarkerSpec, UnknownFamilyListsTheKnownOnes) {
   const std::string message = parse_error("marker:apriltag_36h12:0:80mm");
   EXPECT_NE(message.find("'marker:apriltag_36h12:0:80mm'"), std::string::npos) << message;
