@@ -9,12 +9,14 @@
 
 #include <waymark/core/error.h>
 #include <waymark/core/units.h>
+#include <waymark/markers/marker_geometry.h>
 
 namespace waymark {
 namespace {
 
 std::string label_of(const MarkerFamily& family, int id, double side_m) {
-  return std::string(family.name()) + " id " + std::to_string(id) + ", " + format_length(side_m);
+  return std::string(family.name()) + " id " + std::to_string(id) + ", " +
+         marker_size_text(family, side_m);
 }
 
 std::string id_range_of(const MarkerFamily& family) {
@@ -148,6 +150,13 @@ MarkerSheet marker_sheet(const MarkerFamily& family, std::span<const int> ids,
     sheet.markers.push_back(placed);
   }
   return sheet;
+}
+
+std::string marker_size_text(const MarkerFamily& family, double side_m) {
+  const double border_m = border_side_m(family, side_m);  // also checks side_m
+  if (family.border_side_cells() == family.grid_cells()) return format_length(side_m);
+  return "printed square " + format_length(side_m) + " (AprilTag tag size: border " +
+         format_length(border_m) + ")";
 }
 
 std::vector<int> parse_id_list(std::string_view text, const MarkerFamily& family) {

@@ -3,7 +3,8 @@
 //
 // Layout. Every marker gets a slot: its printed square of side_m (the marker size, family.h),
 // the white quiet zone around it, then a band of kLabelBandM holding its label ("aruco_4x4_50
-// id 7, 50mm") below the quiet zone, so the label never intrudes on the paper the detector needs.
+// id 7, 50mm"; the size as marker_size_text() words it) below the quiet zone, so the label never
+// intrudes on the paper the detector needs.
 // Slots are as wide as the quiet zone square or the widest label, whichever is more, and are
 // packed edge to edge in a grid, row by row in the order of the ids: two neighbours are
 // separated by both their quiet zones, which therefore never overlap. On fit paper the grid is as
@@ -11,6 +12,7 @@
 // grid takes as many columns as fit, portrait first, and is centred on the page.
 
 #include <span>
+#include <string>
 #include <string_view>
 #include <vector>
 
@@ -52,6 +54,13 @@ struct MarkerSheet {
 // options, or a sheet that does not fit the paper.
 MarkerSheet marker_sheet(const MarkerFamily& family, std::span<const int> ids,
                          const MarkerSheetOptions& options);
+
+// The marker size as the sheet's labels and `waymark print` state it. Where the border square is
+// the printed square (ArUco, classic AprilTag) the one length, "50mm"; for the reversed-border
+// families both, "printed square 90mm (AprilTag tag size: border 50mm)" for apriltag_41h12 printed
+// with `side_m` 0.09, so whoever measures the tag AprilTag's way reads the number they expect
+// beside the one waymark means. Throws InvalidArgument unless side_m is positive and finite.
+std::string marker_size_text(const MarkerFamily& family, double side_m);
 
 // Parses an id list as typed on the command line: comma-separated ids and inclusive ranges,
 // e.g. "0-5" or "0,3,7-9", in the order written. Throws InvalidArgument naming the text for an

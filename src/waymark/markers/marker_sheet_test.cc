@@ -192,6 +192,33 @@ TEST(MarkerSheet, FitGridIsSquareishAndQuietZonesDoNotOverlap) {
   EXPECT_EQ(sheet.page.labels[3].text, "aruco_4x4_50 id 3, 60mm");
 }
 
+TEST(MarkerSheet, LabelsOfReversedBordersStateBothSides) {
+  const std::vector<int> ids = {0};
+  const MarkerSheet tag41 = marker_sheet(marker_family("apriltag_41h12"), ids, options_for(0.090));
+  ASSERT_EQ(tag41.page.labels.size(), 1u);
+  EXPECT_EQ(tag41.page.labels[0].text,
+            "apriltag_41h12 id 0, printed square 90mm (AprilTag tag size: border 50mm)");
+  // The wider label widens the slot, and still sits below the quiet zone.
+  EXPECT_GE(tag41.page.width_m,
+            estimated_text_width_m(tag41.page.labels[0].text, kLabelFontSizeM) - 1e-12);
+  EXPECT_GT(tag41.page.labels[0].baseline_y_m - kLabelFontSizeM,
+            tag41.markers[0].top_m + 0.090 + 0.010);
+
+  const MarkerSheet tag36 = marker_sheet(marker_family("apriltag_36h11"), ids, options_for(0.080));
+  ASSERT_EQ(tag36.page.labels.size(), 1u);
+  EXPECT_EQ(tag36.page.labels[0].text, "apriltag_36h11 id 0, 80mm");
+}
+
+TEST(MarkerSizeText, GivesBothMeasuresOnlyWhereTheyDiffer) {
+  EXPECT_EQ(marker_size_text(marker_family("apriltag_41h12"), 0.09),
+            "printed square 90mm (AprilTag tag size: border 50mm)");
+  EXPECT_EQ(marker_size_text(marker_family("apriltag_52h13"), 0.1),
+            "printed square 100mm (AprilTag tag size: border 60mm)");
+  EXPECT_EQ(marker_size_text(marker_family("apriltag_36h11"), 0.08), "80mm");
+  EXPECT_EQ(marker_size_text(marker_family("aruco_6x6_250"), 0.05), "50mm");
+  EXPECT_THROW(marker_size_text(marker_family("apriltag_41h12"), 0), InvalidArgument);
+}
+
 TEST(MarkerSheet, A4PagesTakeAsManyColumnsAsFitAndRejectTooMuch) {
   const MarkerFamily& family = marker_family("aruco_4x4_50");
   const std::vector<int> six = {0, 1, 2, 3, 4, 5};
