@@ -11,6 +11,16 @@
 
 namespace waymark::cli {
 
+// The marker-size convention (markers/family.h, "Marker size"; marker_spec.h), worded once for the
+// help of every command that takes a marker spec or family. AprilTag 3 sizes the reversed-border
+// families by a smaller square than waymark does; a user who misses it gets distances 5/9 of the
+// true ones (apriltag_41h12).
+inline constexpr const char* kMarkerSizeHelp =
+    "A marker's size is the side of its printed square (outer edge of the outermost cells), for\n"
+    "every family. AprilTag 3 sizes apriltag_41h12, _52h13, _circle*, _custom48h12 by their\n"
+    "smaller border square; give that as SIDE border=LENGTH: marker:apriltag_41h12:0:border=50mm\n"
+    "prints the same 90mm square as marker:apriltag_41h12:0:90mm.";
+
 // `required` false for commands that can look for other targets instead (detect --family).
 CLI::Option* add_checkerboard_target_option(CLI::App& cmd, std::string& target,
                                             bool required = true);

@@ -39,6 +39,8 @@ void add_detect_command(CLI::App& app) {
       "--family", args->families,
       "square-marker family to look for, repeatable: all are found in one pass (e.g. "
       "apriltag_36h11, aruco_6x6_250, apriltag_41h12, artag; `waymark print --help` lists them)");
+  cmd->footer(std::string("A marker's corners_px are the corners of its printed square.\n") +
+              kMarkerSizeHelp);
   target->excludes(family);
   family->excludes(target);
   cmd->add_option("--decimate", args->decimation,

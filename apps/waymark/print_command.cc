@@ -6,6 +6,7 @@
 #include <iostream>
 #include <memory>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include <waymark/boards/checkerboard_sheet.h>
@@ -13,10 +14,12 @@
 #include <waymark/core/error.h>
 #include <waymark/core/units.h>
 #include <waymark/io/vector_page.h>
+#include <waymark/markers/family.h>
 #include <waymark/markers/marker_sheet.h>
 #include <waymark/markers/marker_spec.h>
 
 #include "commands.h"
+#include "common_options.h"
 
 namespace waymark::cli {
 namespace {
@@ -29,8 +32,8 @@ struct PrintOptions {
   int dpi = 300;
 };
 
-MarkerSheet marker_sheet_for(const PrintOptions& options, const Paper& paper) {
-  const MarkerSpec spec = parse_marker_spec(options.target);
+MarkerSheet marker_sheet_for(const MarkerSpec& spec, const PrintOptions& options,
+                             const Paper& paper) {
   const std::vector<int> ids =
       options.ids.empty() ? std::vector<int>{spec.id} : parse_id_list(options.ids, *spec.family);
   MarkerSheetOptions sheet_options;
@@ -52,11 +55,17 @@ void run_print(const PrintOptions& options) {
   write_options.validate();
   VectorPage page;
   std::string what;
+  // Said after the file, as on the labels: which square the size is, and AprilTag's where it
+  // differs.
+  std::string marker_size;
   if (options.target.starts_with("marker:")) {
-    const MarkerSheet sheet = marker_sheet_for(options, paper);
+    const MarkerSpec spec = parse_marker_spec(options.target);
+    const MarkerSheet sheet = marker_sheet_for(spec, options, paper);
     page = sheet.page;
     what =
         std::to_string(sheet.markers.size()) + " marker" + (sheet.markers.size() == 1 ? "" : "s");
+    marker_size = std::string(spec.family->name()) +
+                  " marker size: " + marker_size_text(*spec.family, spec.side_m) + "\n";
   } else if (options.target.starts_with("checkerboard:")) {
     page = checkerboard_sheet_for(options, paper).page;
     what = "checkerboard";
@@ -69,7 +78,25 @@ void run_print(const PrintOptions& options) {
   write_vector_page(options.out_file, page, write_options);
   std::cout << "wrote " << options.out_file << " (" << what << ", page "
             << format_length(page.width_m) << " x " << format_length(page.height_m)
-            << "); print at 100 % scale, not fit-to-page\n";
+            << "); print at 100 % scale, not fit-to-page\n"
+            << marker_size;
+}
+
+// The convention, then every family name, wrapped to the width of the help text.
+std::string print_footer() {
+  constexpr std::size_t kLineChars = 96;
+  std::string footer = std::string(kMarkerSizeHelp) + "\nFamilies:";
+  std::size_t line_chars = footer.size() - footer.rfind('\n') - 1;
+  for (const std::string_view name : marker_family_names()) {
+    if (line_chars + 1 + name.size() > kLineChars) {
+      footer += "\n ";
+      line_chars = 1;
+    }
+    footer += " ";
+    footer += name;
+    line_chars += 1 + name.size();
+  }
+  return footer;
 }
 
 }  // namespace
@@ -80,7 +107,8 @@ void add_print_command(CLI::App& app) {
       "print", "Write a marker, a sheet of markers or a checkerboard at exact size (SVG/PDF/PNG)");
   print
       ->add_option("--target", options->target,
-                   "marker:FAMILY:ID:SIDE or checkerboard:COLSxROWS:SQUARE (inner corners)")
+                   "marker:FAMILY:ID:SIDE (SIDE the printed square, e.g. 80mm, or border=LENGTH; "
+                   "see below) or checkerboard:COLSxROWS:SQUARE (inner corners)")
       ->required();
   print
       ->add_option("-o,--out", options->out_file,
@@ -96,6 +124,7 @@ void add_print_command(CLI::App& app) {
   print
       ->add_option("--dpi", options->dpi, "PNG resolution in dots per inch (written into the file)")
       ->capture_default_str();
+  print->footer(print_footer());
   print->callback([options] { run_print(*options); });
 }
 

@@ -249,6 +249,52 @@ TEST_F(CliTest, PrintWritesAMarkerAtExactSize) {
   EXPECT_NE(text.str().find("width=\"66.6667mm\""), std::string::npos) << text.str().substr(0, 300);
 }
 
+TEST_F(CliTest, PrintOfABorderSideWritesTheLargerPrintedSquareAndSaysBoth) {
+  const fs::path svg = dir_ / "tag41.svg";
+  const CliRun r = run("print --target marker:apriltag_41h12:0:border=50mm -o " + svg.string());
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  std::ifstream in(svg);
+  std::stringstream text;
+  text << in.rdbuf();
+  // 90 mm of marker (9 cells of 10 mm), a one-cell quiet zone on each side and the 6 mm label
+  // band (the page is as wide as the label).
+  EXPECT_NE(text.str().find("height=\"116mm\""), std::string::npos) << text.str().substr(0, 300);
+  const std::string both = "printed square 90mm (AprilTag tag size: border 50mm)";
+  EXPECT_NE(text.str().find(">apriltag_41h12 id 0, " + both + "</text>"), std::string::npos);
+  EXPECT_NE(r.out.find("apriltag_41h12 marker size: " + both), std::string::npos) << r.out;
+
+  const CliRun classic =
+      run("print --target marker:apriltag_36h11:0:border=80mm -o " + (dir_ / "tag36.svg").string());
+  ASSERT_EQ(classic.exit_code, 0) << classic.err;
+  EXPECT_NE(classic.out.find("apriltag_36h11 marker size: 80mm\n"), std::string::npos)
+      << classic.out;
+}
+
+TEST_F(CliTest, PrintRefusesABadSideForm) {
+  const CliRun r =
+      run("print --target marker:apriltag_41h12:0:width=50mm -o " + (dir_ / "x.svg").string());
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("error: target 'marker:apriltag_41h12:0:width=50mm'"), std::string::npos)
+      << r.err;
+  EXPECT_NE(r.err.find("border=LENGTH"), std::string::npos) << r.err;
+  EXPECT_FALSE(fs::exists(dir_ / "x.svg"));
+}
+
+TEST_F(CliTest, HelpOfPrintAndDetectStatesWhichSquareTheSizeIs) {
+  for (const char* command : {"print --help", "detect --help"}) {
+    const CliRun r = run(command);
+    EXPECT_EQ(r.exit_code, 0) << command << ": " << r.err;
+    EXPECT_NE(r.out.find("printed square"), std::string::npos) << command << ": " << r.out;
+    EXPECT_NE(r.out.find("marker:apriltag_41h12:0:border=50mm"), std::string::npos)
+        << command << ": " << r.out;
+  }
+  // print's help lists the families, as detect's --family help promises.
+  const CliRun print = run("print --help");
+  for (const char* family : {"aruco_4x4_50", "apriltag_custom48h12", "artag"}) {
+    EXPECT_NE(print.out.find(family), std::string::npos) << family;
+  }
+}
+
 TEST_F(CliTest, CalibrateWritesAFileAndAFailedRunKeepsIt) {
   const fs::path camera = dir_ / "camera.yml";
   std::string photos;
