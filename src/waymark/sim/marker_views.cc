@@ -185,9 +185,15 @@ std::vector<Placed> place_markers(Draw& draw, const MarkerViewSpec& spec, const 
   return placed;
 }
 
+// The ids a family's markers are drawn from: its family_ids entry, else `ids` (empty: any).
+const std::vector<int>& id_pool(const MarkerViewSpec& spec, const std::string& family) {
+  const auto it = spec.family_ids.find(family);
+  return it != spec.family_ids.end() ? it->second : spec.ids;
+}
+
 std::vector<int> draw_ids(Draw& draw, const MarkerViewSpec& spec, const MarkerFamily& family,
                           int count) {
-  std::vector<int> pool = spec.ids;
+  std::vector<int> pool = id_pool(spec, std::string(family.name()));
   if (pool.empty()) {
     std::set<int> chosen;
     std::vector<int> ids;
@@ -433,15 +439,20 @@ void MarkerViewSpec::validate() const {
     const MarkerFamily& family = marker_family(families[f]);  // throws for an unknown name
     const int count = markers_per_image / static_cast<int>(families.size()) +
                       (static_cast<int>(f) < markers_per_image % static_cast<int>(families.size()));
-    for (int id : ids) {
+    const std::vector<int>& pool = id_pool(*this, families[f]);
+    for (int id : pool) {
       require(family.has_id(id), "id " + std::to_string(id) + " is not an id of " + families[f]);
     }
-    const int available = ids.empty() ? family.code_count() : static_cast<int>(ids.size());
+    const int available = pool.empty() ? family.code_count() : static_cast<int>(pool.size());
     require(available >= count, "too few ids for " + std::to_string(count) + " markers of " +
                                     families[f] + " per view (ids never repeat in a view)");
+    const std::set<int> unique_ids(pool.begin(), pool.end());
+    require(unique_ids.size() == pool.size(), "the ids of " + families[f] + " must not repeat");
   }
-  std::set<int> unique_ids(ids.begin(), ids.end());
-  require(unique_ids.size() == ids.size(), "ids must not repeat");
+  for (const auto& [family, family_pool] : family_ids) {
+    require(seen.count(family) > 0,
+            "family_ids names " + family + ", which is not one of the families drawn");
+  }
   stressors.validate();
 }
 

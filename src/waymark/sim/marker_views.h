@@ -14,6 +14,7 @@
 
 #include <array>
 #include <cstdint>
+#include <map>
 #include <string>
 #include <vector>
 
@@ -64,6 +65,10 @@ struct MarkerViewSpec {
   // Ids drawn from (every family must have them); empty (default) = any id of the family. Ids
   // never repeat within a family in one view, so there must be enough of them.
   std::vector<int> ids;
+  // Ids drawn from for particular families (a family name of `families` -> its ids), in place of
+  // `ids` for that family, under the same rules: for views that mix families whose ids differ,
+  // such as a family's codes that lie closest to another family's. Default empty.
+  std::map<std::string, std::vector<int>> family_ids;
   // Markers per view, >= 0; they must fit without overlap (random_marker_view throws if not).
   // Default 1.
   int markers_per_image = 1;
@@ -92,11 +97,15 @@ struct MarkerViewSpec {
     kMixed,    // texture 50 %, photo 30 % (texture when there are none), uniform 20 %
   };
   BackgroundKind background = BackgroundKind::kTexture;
-  std::vector<cv::Mat> background_photos;  // CV_8UC1 photos, any size; needed by kPhoto
+  // CV_8UC1 photos, any size, needed by kPhoto. One of exactly width_px x height_px is used pixel
+  // for pixel (any other is resized to the image, aspect ratio not kept), so a caller that wants a
+  // photo at a given scale (cover-scaled, or at its native pixel scale) prepares it at that size.
+  std::vector<cv::Mat> background_photos;
   MarkerStressors stressors;
 
   // Throws InvalidArgument naming the first bad field (unknown family, id out of range, too few
-  // ids, ranges out of order or out of bounds, kPhoto without photos).
+  // ids, family_ids for a family not drawn, ranges out of order or out of bounds, kPhoto without
+  // photos).
   void validate() const;
 };
 

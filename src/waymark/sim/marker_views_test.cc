@@ -250,6 +250,52 @@ TEST(MarkerViews, ShadowEdgeDarkensPartOfEachQuietZone) {
   EXPECT_EQ(empty.type(), CV_8UC1);
 }
 
+TEST(MarkerViews, FamilyIdsDrawThatFamilyFromItsOwnIds) {
+  MarkerViewSpec spec = clean_spec();
+  spec.width_px = 640;
+  spec.height_px = 480;
+  spec.families = {"apriltag_36h11", "aruco_6x6_250"};
+  spec.family_ids = {{"aruco_6x6_250", {28, 46, 157}}};
+  spec.markers_per_image = 6;
+  const std::vector<int> pool = spec.family_ids.at("aruco_6x6_250");
+  bool other_ids = false;
+  for (std::uint64_t seed = 1; seed <= 3; ++seed) {
+    const MarkerView view = random_marker_view(spec, seed);
+    ASSERT_EQ(view.markers.size(), 6u);
+    for (const MarkerTruth& m : view.markers) {
+      if (m.family->name() == "aruco_6x6_250") {
+        EXPECT_NE(std::find(pool.begin(), pool.end(), m.id), pool.end()) << m.id;
+      } else {
+        other_ids |= std::find(pool.begin(), pool.end(), m.id) == pool.end();
+      }
+    }
+  }
+  // The other family still draws from all its ids.
+  EXPECT_TRUE(other_ids);
+}
+
+TEST(MarkerViews, PhotoOfTheImageSizeIsUsedPixelForPixel) {
+  MarkerViewSpec spec = clean_spec();
+  cv::Mat photo(spec.height_px, spec.width_px, CV_8UC1);
+  cv::randu(photo, 0, 256);
+  spec.background = MarkerViewSpec::BackgroundKind::kPhoto;
+  spec.background_photos = {photo};
+  EXPECT_EQ(cv::countNonZero(random_empty_marker_view(spec, 3) != photo), 0);
+  // With markers, every pixel away from their quiet zones is the photo's.
+  spec.markers_per_image = 2;
+  const MarkerView view = random_marker_view(spec, 3);
+  cv::Mat away(photo.size(), CV_8UC1, cv::Scalar(255));
+  for (const MarkerTruth& m : view.markers) {
+    std::vector<cv::Point> zone;
+    for (const Eigen::Vector2d& p : sub_square(m.corners_px, -0.2, 1.2)) {
+      zone.emplace_back(static_cast<int>(std::lround(p.x())), static_cast<int>(std::lround(p.y())));
+    }
+    cv::fillConvexPoly(away, zone, 0);
+  }
+  EXPECT_GT(cv::countNonZero(away), photo.total() / 2);
+  EXPECT_EQ(cv::countNonZero((view.rendered.gray != photo) & away), 0);
+}
+
 TEST(MarkerViews, BadSpecsAreRejected) {
   const auto rejects = [](auto change) {
     MarkerViewSpec spec = clean_spec();
@@ -264,6 +310,12 @@ TEST(MarkerViews, BadSpecsAreRejected) {
     s.ids = {1, 2};
     s.markers_per_image = 3;
   });
+  rejects([](MarkerViewSpec& s) { s.family_ids = {{"aruco_6x6_250", {1}}}; });  // not drawn
+  rejects([](MarkerViewSpec& s) {
+    s.family_ids = {{"apriltag_36h11", {1}}};
+    s.markers_per_image = 2;
+  });
+  rejects([](MarkerViewSpec& s) { s.family_ids = {{"apriltag_36h11", {1, 1}}}; });
   rejects([](MarkerViewSpec& s) { s.min_side_px = 50, s.max_side_px = 40; });
   rejects([](MarkerViewSpec& s) { s.max_tilt_deg = 90; });
   rejects([](MarkerViewSpec& s) { s.background = MarkerViewSpec::BackgroundKind::kPhoto; });
