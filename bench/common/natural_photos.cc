@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
+#include <vector>
 
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
@@ -38,6 +40,27 @@ cv::Mat cover_crop(const cv::Mat& gray, int width_px, int height_px) {
   cv::resize(gray, scaled, cv::Size(w, h), 0, 0, scale < 1 ? cv::INTER_AREA : cv::INTER_LINEAR);
   const cv::Rect crop((w - width_px) / 2, (h - height_px) / 2, width_px, height_px);
   return scaled(crop).clone();
+}
+
+cv::Mat native_scale(const cv::Mat& gray, int width_px, int height_px) {
+  // Index i of the frame reads photo index i + offset, reflected at the photo's edges (period 2n:
+  // 0..n-1 forward, then n-1..0), which crops and mirror-tiles alike.
+  const auto source = [](int i, int offset, int n) {
+    const int p = ((i + offset) % (2 * n) + 2 * n) % (2 * n);
+    return p < n ? p : 2 * n - 1 - p;
+  };
+  const int dx = (gray.cols - width_px) / 2;
+  const int dy = (gray.rows - height_px) / 2;
+  std::vector<int> columns(static_cast<std::size_t>(width_px));
+  for (int x = 0; x < width_px; ++x)
+    columns[static_cast<std::size_t>(x)] = source(x, dx, gray.cols);
+  cv::Mat out(height_px, width_px, CV_8UC1);
+  for (int y = 0; y < height_px; ++y) {
+    const std::uint8_t* in = gray.ptr<std::uint8_t>(source(y, dy, gray.rows));
+    std::uint8_t* row = out.ptr<std::uint8_t>(y);
+    for (int x = 0; x < width_px; ++x) row[x] = in[columns[static_cast<std::size_t>(x)]];
+  }
+  return out;
 }
 
 }  // namespace waymark::bench

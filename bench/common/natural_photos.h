@@ -18,7 +18,13 @@ struct NaturalPhoto {
 // All of them, in a fixed order. Throws IoError naming the file when one cannot be read.
 std::vector<NaturalPhoto> natural_photos();
 
-// The photo scaled to cover width x height and centre-cropped (the aspect ratio is kept).
+// The photo scaled to cover width x height and centre-cropped (the aspect ratio is kept). Scaled
+// up, it is soft, with large structures, as a phone's wallpaper of a small photo.
 cv::Mat cover_crop(const cv::Mat& gray, int width_px, int height_px);
+
+// The photo at its own pixel scale, centred on width x height: cropped where it is larger and,
+// where it is smaller, continued by mirror images of itself (no seams), so its texture keeps its
+// native frequency at any frame size.
+cv::Mat native_scale(const cv::Mat& gray, int width_px, int height_px);
 
 }  // namespace waymark::bench
