@@ -16,6 +16,8 @@ packages=(
   libopencv-contrib-dev    # peer: OpenCV aruco (bench and comparison tests only)
   libapriltag-dev          # peer: AprilTag 3 (bench only)
   libmrgingham-dev         # peer: mrgingham checkerboard detector (bench only)
+  visp-images-data         # ViSP's AprilTag renders and photo with their truth (bench/markers)
+  libvisp-doc              # ViSP's testAprilTag/perfApriltagDetection: those images' sizes and intrinsics
 )
 
 sudo_cmd=()

@@ -1,6 +1,11 @@
 #include "buckets.h"
 
+#include <string>
 #include <utility>
+
+#include <waymark/markers/family.h>
+
+#include "foreign_codes.h"
 
 namespace waymark::bench {
 namespace {
@@ -30,6 +35,60 @@ MarkerViewSpec base_views(Resolution resolution) {
   return views;
 }
 
+// Marker sizes of the photo buckets: the baseline's, and a spread down to small markers.
+struct SideRange {
+  const char* suffix;
+  double lo, hi;
+  int count;
+};
+constexpr SideRange kPhotoSides[] = {{"", 40, 80, 4}, {"_14_60", 14, 60, 8}};
+
+// Markers of these families are drawn beside apriltag_36h11 in foreign_families, and no method
+// is asked for them.
+const std::vector<std::string> kForeignFamilies = {"aruco_6x6_250", "aruco_6x6_1000",
+                                                   "aruco_mip_36h12", "apriltag_36h10", "artag"};
+// Each foreign family's markers are its codes nearest to a turned apriltag_36h11 code: the ones a
+// 36h11 decoder correcting a few bits could take for its own (4-6 bits away; the median code of
+// these families lies 8 bits from the nearest turned 36h11 code).
+constexpr int kForeignCodesPerFamily = 8;
+
+// "aruco_6x6_250 ids 28, 46, 157, 232 (5 bits), 8, 12, 23, 38 (6 bits)".
+std::string describe(const std::string& family, const std::vector<ForeignCode>& codes) {
+  std::string out = family + " ids ";
+  for (std::size_t i = 0; i < codes.size(); ++i) {
+    out += (i > 0 ? ", " : "") + std::to_string(codes[i].id);
+    if (i + 1 == codes.size() || codes[i + 1].bits != codes[i].bits) {
+      out += " (" + std::to_string(codes[i].bits) + " bits)";
+    }
+  }
+  return out;
+}
+
+// apriltag_36h11 markers, searched, among markers of kForeignFamilies (`markers_per_family` of
+// each family per frame), which every method must leave alone. Their ids are computed here with
+// nearest_foreign_codes (MarkerFamily's cells and turns), not copied from anywhere.
+BucketSpec foreign_families_bucket(Resolution resolution, int markers_per_family, int frames) {
+  BucketSpec spec;
+  spec.name = "foreign_families";
+  spec.frames = frames;
+  spec.views = base_views(resolution);
+  const MarkerFamily& searched = marker_family("apriltag_36h11");
+  spec.searched_families = {std::string(searched.name())};
+  spec.views.families = spec.searched_families;
+  spec.note = "Searched: apriltag_36h11. Also in view and searched by no method, each family's " +
+              std::to_string(kForeignCodesPerFamily) +
+              " codes nearest to a turned apriltag_36h11 code (bits apart): ";
+  for (const std::string& family : kForeignFamilies) {
+    const std::vector<ForeignCode> codes =
+        nearest_foreign_codes(marker_family(family), searched, kForeignCodesPerFamily);
+    spec.views.families.push_back(family);
+    for (const ForeignCode& c : codes) spec.views.family_ids[family].push_back(c.id);
+    spec.note += describe(family, codes) + (family == kForeignFamilies.back() ? "." : "; ");
+  }
+  spec.views.markers_per_image = markers_per_family * static_cast<int>(spec.views.families.size());
+  return spec;
+}
+
 }  // namespace
 
 std::string mode_name(Mode mode) {
@@ -52,7 +111,35 @@ std::vector<BucketSpec> bucket_specs(Mode mode, std::uint64_t seed) {
   const Resolution other = full ? kHd : kVga;
   const auto add = [&](std::string name, const MarkerViewSpec& views, int count, bool empty = false,
                        int photo_frames = 0) {
-    specs.push_back({std::move(name), views, count, empty, photo_frames, 0});
+    BucketSpec spec;
+    spec.name = std::move(name);
+    spec.views = views;
+    spec.frames = count;
+    spec.empty = empty;
+    spec.photo_frames = photo_frames;
+    specs.push_back(std::move(spec));
+  };
+  // ViSP's images; `views` gives only their resolution.
+  const auto add_visp = [&](std::string name, FrameSource source, Resolution r, std::string note) {
+    BucketSpec spec;
+    spec.name = std::move(name);
+    spec.source = source;
+    spec.views = base_views(r);
+    spec.note = std::move(note);
+    specs.push_back(std::move(spec));
+  };
+  const std::string visp_note =
+      "ViSP's renders (visp-images-data), one AprilTag family per frame, each searched for its "
+      "own family only; ";
+  // ViSP's corner files are its detector's output, libapriltag's corners at quad_decimate 1.
+  const std::string apriltag_truth =
+      " (libapriltag's own corners at quad_decimate 1, as apriltag_d1's corner error shows), so "
+      "the corner columns measure agreement with AprilTag, not accuracy.";
+  const auto add_visp_photo = [&]() {
+    add_visp("visp_photo", FrameSource::kVispPhoto, kVga,
+             "ViSP's photo AprilTag.pgm (visp-images-data) of twelve apriltag_36h11; truth: "
+             "ViSP's ground_truth_detection.txt" +
+                 apriltag_truth);
   };
 
   if (mode == Mode::kSmoke) {
@@ -62,6 +149,9 @@ std::vector<BucketSpec> bucket_specs(Mode mode, std::uint64_t seed) {
     views.families = {"apriltag_36h11", "aruco_6x6_250"};
     add("mixed_families", views, 1);
     add("empty", views, 1, true);
+    // The one bucket of outside data: smoke_test.cmake checks AprilTag on it, which catches a
+    // wrong truth convention.
+    add_visp_photo();
   } else {
     // Marker size: several small markers per frame (more samples per render), one large one.
     const struct {
@@ -136,6 +226,38 @@ std::vector<BucketSpec> bucket_specs(Mode mode, std::uint64_t seed) {
       views.families = {"apriltag_36h11", "aruco_6x6_250"};
       add("empty", views, full ? 6 : 3, true, 16);
     }
+    // Outside data and real-photo backgrounds, after every other bucket so that their seeds
+    // (bucket index) stay as they were.
+    add_visp("visp_render", FrameSource::kVispRenders, kVga,
+             visp_note + "truth: ViSP's corner files corners_*.txt" + apriltag_truth);
+    if (full) {
+      add_visp("visp_render", FrameSource::kVispRenders, kFullHd,
+               visp_note +
+                   "truth: ViSP's poses cMo_*.txt projected with the intrinsics of ViSP's "
+                   "perfApriltagDetection (fx = fy = 2100 px, principal point 960, 540 from the "
+                   "image's corner); they fit the renders only to a few tenths of a pixel "
+                   "(bench/README.md), which bounds the corner columns.");
+    }
+    add_visp_photo();
+    for (const Resolution& r : size_resolutions) {
+      for (const PhotoBackground background :
+           {PhotoBackground::kScaled, PhotoBackground::kNative}) {
+        for (const SideRange& sides : kPhotoSides) {
+          views = base_views(r);
+          views.min_side_px = sides.lo;
+          views.max_side_px = sides.hi;
+          views.markers_per_image = sides.count;
+          const bool scaled = background == PhotoBackground::kScaled;
+          add(std::string(scaled ? "photo_scaled" : "photo_native") + sides.suffix, views, frames);
+          specs.back().photo_background = background;
+          specs.back().note =
+              scaled ? "Every frame on a natural photo scaled to cover it (soft, large structures)."
+                     : "Every frame on a natural photo at its own pixel scale (cropped, or "
+                       "mirror-tiled where smaller than the frame).";
+        }
+      }
+    }
+    specs.push_back(foreign_families_bucket(other, full ? 2 : 1, frames));
   }
   for (std::size_t i = 0; i < specs.size(); ++i) {
     specs[i].seed = seed + 1000003ULL * (i + 1);

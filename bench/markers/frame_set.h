@@ -1,7 +1,8 @@
 #pragma once
 // The benchmark's problems: buckets of rendered frames with markers and exact ground truth
-// (sim/marker_views.h), each bucket one stressor at one resolution, and frames without markers
-// (rendered clutter and natural photos), all reproducible from one seed.
+// (sim/marker_views.h), each bucket one stressor at one resolution, frames without markers
+// (rendered clutter and natural photos), all reproducible from one seed, and frames the project
+// did not make (ViSP's AprilTag images, visp_data.h).
 
 #include <cstdint>
 #include <filesystem>
@@ -28,33 +29,61 @@ struct TruthMarker {
 };
 
 struct Frame {
-  cv::Mat gray;                      // CV_8UC1
-  std::string source;                // "render #3" or a photo's file name
-  std::vector<TruthMarker> markers;  // empty for a frame without markers
+  cv::Mat gray;        // CV_8UC1
+  std::string source;  // "render #3", a photo's file name or a ViSP image
+  // Every marker in view, of the searched families or not (a method is scored on those of the
+  // families it searched; a detection at any other is a false positive). Empty: no markers.
+  std::vector<TruthMarker> markers;
+  // The families searched on this frame; empty: the bucket's. ViSP's renders show one family
+  // each, and each is searched for its own.
+  std::vector<std::string> families;
+};
+
+// Where a bucket's frames come from.
+enum class FrameSource {
+  kRendered,     // sim/marker_views.h, from `views` and the seed
+  kVispRenders,  // ViSP's AprilTag renders at views.width_px x views.height_px (visp_data.h)
+  kVispPhoto,    // ViSP's AprilTag photo (visp_data.h)
+};
+
+// The natural photo behind rendered markers.
+enum class PhotoBackground {
+  kAsDrawn,  // as `views` draw it (kMixed: a photo on 30 % of the frames, resized to the frame)
+  kScaled,   // a photo on every frame, scaled to cover the frame (cover_crop)
+  kNative,   // a photo on every frame at its own pixel scale, cropped or mirror-tiled
+             // (native_scale)
 };
 
 // How a bucket is made: `frames` views of `views` from `seed`, or (`empty`) frames without
 // markers: `frames` rendered backgrounds under the views' conditions followed by the first
-// `photo_frames` natural photos.
+// `photo_frames` natural photos; or ViSP's images (`source`).
 struct BucketSpec {
   std::string name;  // "side_10_14", "occlusion_10", "empty", ...
-  MarkerViewSpec views;
+  FrameSource source = FrameSource::kRendered;
+  MarkerViewSpec views;  // for ViSP's images only the resolution counts
   int frames = 0;
   bool empty = false;
   int photo_frames = 0;
+  // kScaled, kNative: frame i shows photo i (modulo their count).
+  PhotoBackground photo_background = PhotoBackground::kAsDrawn;
+  // What every method looks for; empty: views.families. Families drawn but not searched put
+  // markers in view that must not be reported (foreign_families).
+  std::vector<std::string> searched_families;
+  std::string note;  // printed under the bucket's heading (where its truth comes from, ...)
   std::uint64_t seed = 0;
 };
 
 struct Bucket {
   std::string name;
   std::string resolution;             // "640x480"
-  std::vector<std::string> families;  // what every method looks for in this bucket
+  std::vector<std::string> families;  // what every method looks for (Frame::families may narrow)
+  std::string note;
   std::vector<Frame> frames;
 };
 
-// Renders the bucket. `photos` are the natural photos (grey, any size): backgrounds of the
-// views and, for an empty bucket, frames of their own (scaled to cover the size and
-// centre-cropped).
+// Renders the bucket, or reads ViSP's images. `photos` are the natural photos (grey, any size):
+// backgrounds of the views and, for an empty bucket, frames of their own (scaled to cover the
+// size and centre-cropped).
 Bucket make_bucket(const BucketSpec& spec, const std::vector<NaturalPhoto>& photos);
 
 }  // namespace waymark::bench

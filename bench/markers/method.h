@@ -41,9 +41,14 @@ struct Method {
 // the default decimation, "waymark_d<N>" otherwise.
 Method waymark_method(int decimation);
 // libapriltag 3.3 with nthreads 1, the given quad_decimate (2 is its default), refine_edges and
-// decode_sharpening at their defaults, 2 corrected bits (apriltag_detector_add_family's).
-// Reads apriltag_16h5/25h9/36h10/36h11/41h12/52h13.
+// decode_sharpening at their defaults, 2 corrected bits (apriltag_detector_add_family's; 1 for
+// the families of over 40 000 codes, see apriltag_method.cc). Reads apriltag_16h5/25h9/36h10/
+// 36h11/41h12/52h13/circle21h7/circle49h12/custom48h12.
 Method apriltag_method(double quad_decimate);
+// libapriltag's corners p[0..3] (its pixel convention, centres at +0.5, and its order, the tag's
+// BL, BR, TR, TL as printed; ViSP's files keep both) as the border square's TL, TR, BR, BL in
+// waymark's pixels.
+Quad border_from_apriltag_corners(const std::array<Eigen::Vector2d, 4>& p);
 // cv::aruco::detectMarkers with DetectorParameters::create() (defaults), and with
 // cornerRefinementMethod = CORNER_REFINE_SUBPIX when `subpix`. Reads the ArUco families of
 // OpenCV 4.6 and apriltag_16h5/25h9/36h10/36h11.

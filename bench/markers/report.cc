@@ -6,6 +6,7 @@
 #include <cmath>
 #include <iomanip>
 #include <limits>
+#include <map>
 #include <sstream>
 
 namespace waymark::bench {
@@ -20,6 +21,41 @@ std::string join(const std::vector<std::string>& names) {
   return out;
 }
 
+// The median times of `a` and of `b` over the frames both ran on without an error.
+std::pair<double, double> common_medians(const Cell& a, const Cell& b) {
+  std::map<int, double> a_ms;
+  for (const FrameResult& f : a.frames) {
+    if (!f.error) a_ms[f.frame] = f.ms;
+  }
+  std::vector<double> a_common;
+  std::vector<double> b_common;
+  for (const FrameResult& f : b.frames) {
+    const auto it = a_ms.find(f.frame);
+    if (f.error || it == a_ms.end()) continue;
+    a_common.push_back(it->second);
+    b_common.push_back(f.ms);
+  }
+  return {median(a_common), median(b_common)};
+}
+
+// The line under a table that has markers no method or only some methods searched: how many
+// detections each such method put on them.
+void print_unsearched(std::ostream& out, const std::vector<Cell>& cells) {
+  std::string line;
+  for (const Cell& cell : cells) {
+    if (!cell.supported) continue;
+    const CellStats s = compute_stats(cell);
+    if (s.unsearched_markers == 0) continue;
+    line += (line.empty() ? "" : ", ") + cell.method + " " +
+            std::to_string(s.false_positives_on_unsearched) + " (of " +
+            std::to_string(s.unsearched_markers) + ")";
+  }
+  if (line.empty()) return;
+  out << "\nfalse positives centred on markers of families the method did not search (of how "
+         "many such markers were in view): "
+      << line << "\n";
+}
+
 }  // namespace
 
 CellStats compute_stats(const Cell& cell) {
@@ -32,6 +68,8 @@ CellStats compute_stats(const Cell& cell) {
     stats.markers += f.score.markers;
     stats.correct += f.score.correct;
     stats.false_positives += f.score.false_positives;
+    stats.unsearched_markers += f.score.unsearched_markers;
+    stats.false_positives_on_unsearched += f.score.false_positives_on_unsearched;
     stats.mean_offset_px += f.score.offset_sum_px;
     for (double e : f.score.corner_errors_px) {
       errors.push_back(e);
@@ -51,21 +89,25 @@ CellStats compute_stats(const Cell& cell) {
 
 std::optional<std::pair<double, std::string>> speed_ratio(const std::vector<Cell>& cells,
                                                           const std::string& method) {
-  double own = std::nan("");
-  double fastest = std::numeric_limits<double>::infinity();
+  const auto own = std::find_if(cells.begin(), cells.end(),
+                                [&](const Cell& c) { return c.method == method && c.supported; });
+  if (own == cells.end()) return std::nullopt;
+  double ratio_to_faster = std::numeric_limits<double>::infinity();
   std::string peer;
   for (const Cell& c : cells) {
-    if (!c.supported) continue;
-    const double ms = compute_stats(c).ms_median;
-    if (c.method == method) own = ms;
-    if (std::find(kDefaultPeers.begin(), kDefaultPeers.end(), c.method) != kDefaultPeers.end() &&
-        ms < fastest) {
-      fastest = ms;
+    if (!c.supported ||
+        std::find(kDefaultPeers.begin(), kDefaultPeers.end(), c.method) == kDefaultPeers.end()) {
+      continue;
+    }
+    const auto [own_ms, peer_ms] = common_medians(*own, c);
+    const double ratio = peer_ms / own_ms;
+    if (!std::isnan(ratio) && ratio < ratio_to_faster) {
+      ratio_to_faster = ratio;
       peer = c.method;
     }
   }
-  if (std::isnan(own) || peer.empty()) return std::nullopt;
-  return std::pair{fastest / own, peer};
+  if (peer.empty()) return std::nullopt;
+  return std::pair{ratio_to_faster, peer};
 }
 
 void print_markdown(std::ostream& out, const std::vector<Cell>& cells,
@@ -73,8 +115,9 @@ void print_markdown(std::ostream& out, const std::vector<Cell>& cells,
   if (cells.empty()) return;
   const Cell& first = cells.front();
   out << "### " << first.bucket << ", " << first.resolution << " (" << join(first.families) << ", "
-      << first.frames.size() << " frames)\n\n"
-      << "| method | detected | false positives | corner RMSE px | corner median px | "
+      << first.bucket_frames << " frames)\n\n";
+  if (!first.note.empty()) out << first.note << "\n\n";
+  out << "| method | detected | false positives | corner RMSE px | corner median px | "
          "mean offset px | ms per frame |\n"
       << "| --- | --- | --- | --- | --- | --- | --- |\n";
   for (const Cell& cell : cells) {
@@ -86,7 +129,11 @@ void print_markdown(std::ostream& out, const std::vector<Cell>& cells,
     const CellStats s = compute_stats(cell);
     out << "| " << cell.method;
     if (cell.families_read.size() < cell.families.size()) {
-      out << " (" << join(cell.families_read) << " only)";
+      out << " (" << join(cell.families_read) << " only";
+      if (static_cast<int>(cell.frames.size()) < cell.bucket_frames) {
+        out << ", " << cell.frames.size() << " frames";
+      }
+      out << ")";
     }
     out << " | ";
     if (s.markers == 0) {
@@ -105,6 +152,7 @@ void print_markdown(std::ostream& out, const std::vector<Cell>& cells,
     if (s.errors > 0) out << " " << s.errors << " calls threw: " << cell.first_error;
     out << "\n";
   }
+  print_unsearched(out, cells);
   if (const auto r = speed_ratio(cells, ratio_method)) {
     out << "\n"
         << ratio_method << " speed: " << fixed(r->first, 2) << "x the faster peer default ("
@@ -125,6 +173,8 @@ nlohmann::json cells_to_json(const std::vector<Cell>& cells, const std::string& 
     j["resolution"] = cell.resolution;
     j["families"] = cell.families;
     j["families_read"] = cell.families_read;
+    j["bucket_frames"] = cell.bucket_frames;
+    if (!cell.note.empty()) j["note"] = cell.note;
     j["supported"] = cell.supported;
     j["errors"] = cell.errors;
     if (cell.errors > 0) j["first_error"] = cell.first_error;
@@ -134,19 +184,24 @@ nlohmann::json cells_to_json(const std::vector<Cell>& cells, const std::string& 
       j["correct"] = s.correct;
       j["detection_rate"] = number(s.detection_rate);
       j["false_positives"] = s.false_positives;
+      j["unsearched_markers"] = s.unsearched_markers;
+      j["false_positives_on_unsearched_markers"] = s.false_positives_on_unsearched;
       j["corner_rmse_px"] = number(s.corner_rmse_px);
       j["corner_median_px"] = number(s.corner_median_px);
       j["mean_offset_px"] = {s.mean_offset_px.x(), s.mean_offset_px.y()};
       j["ms_median"] = number(s.ms_median);
       nlohmann::json frames = nlohmann::json::array();
       for (const FrameResult& f : cell.frames) {
-        frames.push_back({{"source", f.source},
-                          {"markers", f.score.markers},
-                          {"correct", f.score.correct},
-                          {"false_positives", f.score.false_positives},
-                          {"detections", f.detections},
-                          {"ms", f.ms},
-                          {"error", f.error}});
+        frames.push_back(
+            {{"frame", f.frame},
+             {"source", f.source},
+             {"markers", f.score.markers},
+             {"correct", f.score.correct},
+             {"false_positives", f.score.false_positives},
+             {"false_positives_on_unsearched_markers", f.score.false_positives_on_unsearched},
+             {"detections", f.detections},
+             {"ms", f.ms},
+             {"error", f.error}});
       }
       j["frames"] = std::move(frames);
     }

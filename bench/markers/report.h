@@ -20,7 +20,9 @@ struct CellStats {
   int markers = 0;
   int correct = 0;
   int false_positives = 0;
-  double detection_rate = 0;  // correct / markers (NaN without markers)
+  int unsearched_markers = 0;             // markers in view of families not searched
+  int false_positives_on_unsearched = 0;  // false positives centred on one of them
+  double detection_rate = 0;              // correct / markers (NaN without markers)
   double corner_rmse_px = 0;  // over every corner of the correct detections (NaN when none)
   double corner_median_px = 0;
   Eigen::Vector2d mean_offset_px = Eigen::Vector2d::Zero();  // mean (detected - truth)
@@ -34,7 +36,9 @@ CellStats compute_stats(const Cell& cell);
 inline const std::vector<std::string> kDefaultPeers = {"apriltag_d2", "opencv"};
 
 // How many times faster `method` is than the faster of kDefaultPeers in the same bucket
-// (> 1: faster), and which peer that is; nullopt when the method or no such peer ran.
+// (> 1: faster), and which peer that is; nullopt when the method or no such peer ran. Each peer
+// is compared on the frames both ran on (the median time of each over those), so a peer that
+// reads only some of a bucket's frames (OpenCV on ViSP's renders) is timed on the same frames.
 std::optional<std::pair<double, std::string>> speed_ratio(const std::vector<Cell>& cells,
                                                           const std::string& method);
 

@@ -3,7 +3,8 @@
 #include <algorithm>
 #include <chrono>
 #include <exception>
-#include <optional>
+#include <map>
+#include <string>
 
 #include <waymark/core/error.h>
 
@@ -32,6 +33,20 @@ Timed run_timed(const DetectFn& detect, const cv::Mat& gray, int repeats) {
   return timed;
 }
 
+bool contains(const std::vector<std::string>& names, const std::string& name) {
+  return std::find(names.begin(), names.end(), name) != names.end();
+}
+
+// The families searched on `frame` (its own, else the bucket's) that `method` reads.
+std::vector<std::string> families_read(const Method& method, const Bucket& bucket,
+                                       const Frame& frame) {
+  std::vector<std::string> read;
+  for (const std::string& family : frame.families.empty() ? bucket.families : frame.families) {
+    if (method.reads(family)) read.push_back(family);
+  }
+  return read;
+}
+
 }  // namespace
 
 void RunOptions::validate() const {
@@ -47,41 +62,53 @@ std::vector<Cell> run_bucket(const std::vector<Method>& methods, const Bucket& b
                              const RunOptions& options) {
   options.validate();
   std::vector<Cell> cells;
-  std::vector<std::optional<DetectFn>> detectors;
-  for (const Method& method : methods) {
+  // Per method, a detector per set of families it reads on some frame (one for most buckets, one
+  // per family on ViSP's renders), all built before anything is timed.
+  std::vector<std::map<std::vector<std::string>, DetectFn>> detectors(methods.size());
+  for (std::size_t m = 0; m < methods.size(); ++m) {
     Cell cell;
-    cell.method = method.name;
+    cell.method = methods[m].name;
     cell.bucket = bucket.name;
     cell.resolution = bucket.resolution;
+    cell.note = bucket.note;
     cell.families = bucket.families;
+    cell.bucket_frames = static_cast<int>(bucket.frames.size());
+    for (const Frame& frame : bucket.frames) {
+      const std::vector<std::string> read = families_read(methods[m], bucket, frame);
+      if (read.empty() || detectors[m].count(read) > 0) continue;
+      try {
+        detectors[m].emplace(read, methods[m].for_families(read));
+      } catch (const std::exception& e) {
+        if (cell.errors++ == 0) cell.first_error = e.what();
+      }
+    }
     for (const std::string& family : bucket.families) {
-      if (method.reads(family)) cell.families_read.push_back(family);
+      if (std::any_of(detectors[m].begin(), detectors[m].end(),
+                      [&](const auto& d) { return contains(d.first, family); })) {
+        cell.families_read.push_back(family);
+      }
     }
-    detectors.emplace_back();
-    try {
-      if (!cell.families_read.empty()) detectors.back() = method.for_families(cell.families_read);
-    } catch (const std::exception& e) {
-      ++cell.errors;
-      cell.first_error = e.what();
-    }
-    cell.supported = detectors.back().has_value();
+    cell.supported = !detectors[m].empty();
     cells.push_back(std::move(cell));
   }
-  for (const Frame& frame : bucket.frames) {
+  for (std::size_t i = 0; i < bucket.frames.size(); ++i) {
+    const Frame& frame = bucket.frames[i];
     for (std::size_t m = 0; m < methods.size(); ++m) {
-      if (!detectors[m]) continue;
+      const auto detector = detectors[m].find(families_read(methods[m], bucket, frame));
+      if (detector == detectors[m].end()) continue;
+      // Scored on the markers of the families it searched; every other marker in view is one
+      // that nothing may be reported at.
       std::vector<TruthMarker> truth;
+      std::vector<TruthMarker> unsearched;
       for (const TruthMarker& marker : frame.markers) {
-        const std::vector<std::string>& read = cells[m].families_read;
-        if (std::find(read.begin(), read.end(), marker.family) != read.end()) {
-          truth.push_back(marker);
-        }
+        (contains(detector->first, marker.family) ? truth : unsearched).push_back(marker);
       }
       FrameResult result;
+      result.frame = static_cast<int>(i);
       result.source = frame.source;
       Timed timed;
       try {
-        timed = run_timed(*detectors[m], frame.gray, options.repeats);
+        timed = run_timed(detector->second, frame.gray, options.repeats);
       } catch (const std::exception& e) {
         // A method that throws finds nothing on that frame; the report counts the errors.
         if (cells[m].errors++ == 0) cells[m].first_error = e.what();
@@ -89,7 +116,7 @@ std::vector<Cell> run_bucket(const std::vector<Method>& methods, const Bucket& b
       }
       result.detections = static_cast<int>(timed.detections.size());
       result.ms = timed.ms;
-      result.score = score_frame(timed.detections, truth, options.tolerance_px);
+      result.score = score_frame(timed.detections, truth, unsearched, options.tolerance_px);
       cells[m].frames.push_back(std::move(result));
     }
   }

@@ -24,6 +24,7 @@ struct RunOptions {
 };
 
 struct FrameResult {
+  int frame = 0;       // index in Bucket::frames
   std::string source;  // Frame::source
   FrameScore score;
   int detections = 0;
@@ -32,15 +33,18 @@ struct FrameResult {
 };
 
 // The results of one method on one bucket; `supported` is false (and `frames` empty) when the
-// method reads none of the bucket's families.
+// method reads none of the bucket's families. A method runs on the frames whose families
+// (Frame::families, else the bucket's) it reads at least one of.
 struct Cell {
   std::string method;
   std::string bucket;
   std::string resolution;
+  std::string note;                        // the bucket's
   std::vector<std::string> families;       // the bucket's
   std::vector<std::string> families_read;  // those the method read; scored on their markers only
   bool supported = false;
-  std::vector<FrameResult> frames;
+  int bucket_frames = 0;            // frames in the bucket
+  std::vector<FrameResult> frames;  // the frames the method ran on
   // Calls that threw (counted as finding nothing) and the first message.
   int errors = 0;
   std::string first_error;

@@ -2,7 +2,8 @@
 // Matches a method's detections with the ground truth of one frame. Honest by construction: a
 // detection counts only with the right family and id and all four corners, in waymark's order
 // (TL, TR, BR, BL as printed), within the tolerance of the true ones; every other detection is
-// a false positive (no marker there, a wrong id, wrong corners or the same marker twice).
+// a false positive (no marker there, a wrong id, wrong corners, the same marker twice, or a
+// marker of a family that was not searched read as one that was).
 
 #include <vector>
 
@@ -14,9 +15,13 @@
 namespace waymark::bench {
 
 struct FrameScore {
-  int markers = 0;          // markers in the frame
+  int markers = 0;          // markers in the frame of the searched families
   int correct = 0;          // markers found with the right family, id and corners
   int false_positives = 0;  // detections that are not correct
+  // Markers in view of families that were not searched, and the false positives whose centre
+  // lies on one of them (a searched family's id read from another family's marker).
+  int unsearched_markers = 0;
+  int false_positives_on_unsearched = 0;
   // For every corner of every correct detection: distance to the truth (px) and signed offset
   // (detected - truth), which would reveal a different pixel convention.
   std::vector<double> corner_errors_px;
@@ -25,7 +30,10 @@ struct FrameScore {
   std::vector<bool> found;
 };
 
+// `truth`: the markers of the searched families, which detections are matched with;
+// `unsearched`: the other markers in view, which no detection may match.
 FrameScore score_frame(const std::vector<Detection>& detections,
-                       const std::vector<TruthMarker>& truth, double tolerance_px);
+                       const std::vector<TruthMarker>& truth,
+                       const std::vector<TruthMarker>& unsearched, double tolerance_px);
 
 }  // namespace waymark::bench
