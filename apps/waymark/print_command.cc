@@ -64,8 +64,16 @@ void run_print(const PrintOptions& options) {
     page = sheet.page;
     what =
         std::to_string(sheet.markers.size()) + " marker" + (sheet.markers.size() == 1 ? "" : "s");
-    marker_size = std::string(spec.family->name()) +
-                  " marker size: " + marker_size_text(*spec.family, spec.side_m) + "\n";
+    const MarkerFamily& family = *spec.family;
+    marker_size =
+        std::string(family.name()) + " marker size: " + marker_size_text(family, spec.side_m);
+    if (family.border_side_cells() != family.grid_cells()) {
+      marker_size += "; waymark's size is the printed square (" +
+                     std::to_string(family.grid_cells()) +
+                     " cells), AprilTag's its border square (" +
+                     std::to_string(family.border_side_cells()) + " cells)";
+    }
+    marker_size += "\n";
   } else if (options.target.starts_with("checkerboard:")) {
     page = checkerboard_sheet_for(options, paper).page;
     what = "checkerboard";

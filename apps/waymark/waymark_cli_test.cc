@@ -259,7 +259,7 @@ TEST_F(CliTest, PrintOfABorderSideWritesTheLargerPrintedSquareAndSaysBoth) {
   // 90 mm of marker (9 cells of 10 mm), a one-cell quiet zone on each side and the 6 mm label
   // band (the page is as wide as the label).
   EXPECT_NE(text.str().find("height=\"116mm\""), std::string::npos) << text.str().substr(0, 300);
-  const std::string both = "printed square 90mm (AprilTag tag size: border 50mm)";
+  const std::string both = "90mm (AprilTag size 50mm)";
   EXPECT_NE(text.str().find(">apriltag_41h12 id 0, " + both + "</text>"), std::string::npos);
   EXPECT_NE(r.out.find("apriltag_41h12 marker size: " + both), std::string::npos) << r.out;
 

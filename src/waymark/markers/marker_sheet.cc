@@ -155,8 +155,7 @@ MarkerSheet marker_sheet(const MarkerFamily& family, std::span<const int> ids,
 std::string marker_size_text(const MarkerFamily& family, double side_m) {
   const double border_m = border_side_m(family, side_m);  // also checks side_m
   if (family.border_side_cells() == family.grid_cells()) return format_length(side_m);
-  return "printed square " + format_length(side_m) + " (AprilTag tag size: border " +
-         format_length(border_m) + ")";
+  return format_length(side_m) + " (AprilTag size " + format_length(border_m) + ")";
 }
 
 std::vector<int> parse_id_list(std::string_view text, const MarkerFamily& family) {

@@ -57,9 +57,9 @@ MarkerSheet marker_sheet(const MarkerFamily& family, std::span<const int> ids,
 
 // The marker size as the sheet's labels and `waymark print` state it. Where the border square is
 // the printed square (ArUco, classic AprilTag) the one length, "50mm"; for the reversed-border
-// families both, "printed square 90mm (AprilTag tag size: border 50mm)" for apriltag_41h12 printed
-// with `side_m` 0.09, so whoever measures the tag AprilTag's way reads the number they expect
-// beside the one waymark means. Throws InvalidArgument unless side_m is positive and finite.
+// families both, "90mm (AprilTag size 50mm)" for apriltag_41h12 printed with `side_m` 0.09, so
+// whoever measures the tag AprilTag's way reads the number they expect beside the one waymark
+// means (short, so that labels do not widen the slots of small markers). Throws InvalidArgument unless side_m is positive and finite.
 std::string marker_size_text(const MarkerFamily& family, double side_m);
 
 // Parses an id list as typed on the command line: comma-separated ids and inclusive ranges,
