@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <filesystem>
+#include <iostream>
 #include <string>
 
 #include <gtest/gtest.h>
@@ -47,16 +48,14 @@ double square_grey(const cv::Mat& gray, const std::vector<Eigen::Vector2d>& corn
                                static_cast<int>(std::lround(centre.x())));
 }
 
-// Against cv::findChessboardCornersSB with CALIB_CB_NORMALIZE_IMAGE: of the flag sets tried it
-// is the fastest that finds the board in all 13 photos (CALIB_CB_ACCURACY also finds all 13
-// but takes three times as long and its corners calibrate no better; CALIB_CB_EXHAUSTIVE
-// loses left05). One test, so that OpenCV's slow detector runs once per photo.
-//
-// The photos have no ground truth, so OpenCV's other corner refiner, cv::cornerSubPix (started
-// from our corners), is the second witness: ours agree with it to 0.078 px mean, SB's differ from
-// it by 0.22 px, and SB's calibrate the camera worst of the three (RMS 0.258 px, cornerSubPix's
-// 0.195, ours 0.170). The 0.19 px between ours and SB's is SB's own error on these blurred JPEGs.
-TEST(CheckerboardDetectorPhotos, FindsTheBoardInEverySamplePhotoLikeOpenCv) {
+// The photos have no ground truth. The criterion for them (issue 2, the author's decision):
+// our corners agree with OpenCV's cv::cornerSubPix started from them to within 0.1 px mean, and of
+// the three corner sets (ours, cornerSubPix's, cv::findChessboardCornersSB's) ours calibrate the
+// camera with the lowest RMS. findChessboardCornersSB (CALIB_CB_NORMALIZE_IMAGE: of the flag sets
+// tried, the fastest that finds the board in all 13 photos) is no ground truth on these blurred
+// JPEGs and our corners are not tuned toward it; it stays as a witness that both find the board
+// in the same place. One test, so that OpenCV's slow detector runs once per photo.
+TEST(CheckerboardDetectorPhotos, FindsTheBoardInEverySamplePhotoAndCalibratesBest) {
   const CheckerboardGrid grid{9, 6};
   const CheckerboardDetector detector(grid);
   std::vector<cv::Point3f> board;
@@ -64,8 +63,8 @@ TEST(CheckerboardDetectorPhotos, FindsTheBoardInEverySamplePhotoLikeOpenCv) {
     for (int col = 0; col < grid.cols; ++col) board.emplace_back(col, row, 0);
   }
   std::vector<std::vector<cv::Point3f>> board_points;
-  std::vector<std::vector<cv::Point2f>> ours, opencv;
-  double sum_mean = 0, sum_mean_subpix = 0;
+  std::vector<std::vector<cv::Point2f>> ours, subpix_sets, sb_sets;
+  double sum_mean_sb = 0, sum_mean_subpix = 0;
   for (const std::string& name : board_photos()) {
     const cv::Mat gray = load(name);
     ASSERT_FALSE(gray.empty()) << name;
@@ -78,21 +77,8 @@ TEST(CheckerboardDetectorPhotos, FindsTheBoardInEverySamplePhotoLikeOpenCv) {
     EXPECT_LT(square_grey(gray, found->corners_px, 9, 0, 0) + 40,
               square_grey(gray, found->corners_px, 9, 1, 0))
         << name;
-
-    std::vector<cv::Point2f> reference;
-    ASSERT_TRUE(
-        cv::findChessboardCornersSB(gray, cv::Size(9, 6), reference, cv::CALIB_CB_NORMALIZE_IMAGE))
-        << name;
     std::vector<cv::Point2f> mine;
     for (const Eigen::Vector2d& c : found->corners_px) mine.emplace_back(c.x(), c.y());
-    // OpenCV may start at either end; compare in the order that fits.
-    if (cv::norm(mine[0] - reference[0]) > cv::norm(mine[0] - reference[53])) {
-      std::reverse(reference.begin(), reference.end());
-    }
-    double mean = 0;
-    for (int k = 0; k < 54; ++k) mean += cv::norm(mine[k] - reference[k]) / 54;
-    EXPECT_LT(mean, 0.3) << name;
-    sum_mean += mean;
 
     // cornerSubPix with the window OpenCV's calibration sample uses (11x11).
     std::vector<cv::Point2f> subpix = mine;
@@ -102,23 +88,42 @@ TEST(CheckerboardDetectorPhotos, FindsTheBoardInEverySamplePhotoLikeOpenCv) {
     for (int k = 0; k < 54; ++k) mean_subpix += cv::norm(mine[k] - subpix[k]) / 54;
     EXPECT_LT(mean_subpix, 0.15) << name;
     sum_mean_subpix += mean_subpix;
+
+    std::vector<cv::Point2f> sb;
+    ASSERT_TRUE(cv::findChessboardCornersSB(gray, cv::Size(9, 6), sb, cv::CALIB_CB_NORMALIZE_IMAGE))
+        << name;
+    // OpenCV may start at either end; compare in the order that fits.
+    if (cv::norm(mine[0] - sb[0]) > cv::norm(mine[0] - sb[53])) std::reverse(sb.begin(), sb.end());
+    double mean_sb = 0;
+    for (int k = 0; k < 54; ++k) mean_sb += cv::norm(mine[k] - sb[k]) / 54;
+    EXPECT_LT(mean_sb, 0.3) << name;
+    sum_mean_sb += mean_sb;
+
     board_points.push_back(board);
     ours.push_back(mine);
-    opencv.push_back(reference);
+    subpix_sets.push_back(subpix);
+    sb_sets.push_back(sb);
   }
-  EXPECT_LT(sum_mean / ours.size(), 0.2);
-  EXPECT_LT(sum_mean_subpix / ours.size(), 0.1);
+  const double photos = static_cast<double>(ours.size());
+  EXPECT_LT(sum_mean_subpix / photos, 0.1);
 
-  // Calibrating the camera from each corner set tells which is the more consistent one (the
-  // lower reprojection error).
-  cv::Mat camera, distortion;
-  std::vector<cv::Mat> rvecs, tvecs;
-  const double ours_rms =
-      cv::calibrateCamera(board_points, ours, gray_size(), camera, distortion, rvecs, tvecs);
-  const double opencv_rms =
-      cv::calibrateCamera(board_points, opencv, gray_size(), camera, distortion, rvecs, tvecs);
-  EXPECT_LE(ours_rms, opencv_rms);
-  EXPECT_LT(ours_rms, 0.2);
+  // Calibrating the camera from each corner set tells which is the most consistent one (the
+  // lowest reprojection error).
+  const auto calibration_rms = [&](const std::vector<std::vector<cv::Point2f>>& corners) {
+    cv::Mat camera, distortion;
+    std::vector<cv::Mat> rvecs, tvecs;
+    return cv::calibrateCamera(board_points, corners, gray_size(), camera, distortion, rvecs,
+                               tvecs);
+  };
+  const double ours_rms = calibration_rms(ours);
+  const double subpix_rms = calibration_rms(subpix_sets);
+  const double sb_rms = calibration_rms(sb_sets);
+  EXPECT_LE(ours_rms, subpix_rms);
+  EXPECT_LE(ours_rms, sb_rms);
+  std::cout << "left01..left14: mean distance to cornerSubPix " << sum_mean_subpix / photos
+            << " px, to findChessboardCornersSB " << sum_mean_sb / photos
+            << " px; calibration RMS ours " << ours_rms << " px, cornerSubPix " << subpix_rms
+            << " px, findChessboardCornersSB " << sb_rms << " px\n";
 }
 
 TEST(CheckerboardDetectorPhotos, NoBoardInNaturalPhotos) {
