@@ -68,6 +68,22 @@ double window_median(const std::vector<double>& values, int lo, int hi) {
   return window[static_cast<std::size_t>(count / 2)];
 }
 
+// A profile, dark end first, that falls again beyond its light peak by more than this fraction
+// of its rise crosses a light band narrower than its reach: the margin of a marker printed close
+// to the edge of a box face, the face beyond at another brightness.
+constexpr double kFallAfterPeakFraction = 0.25;
+
+// Such a profile is cut at its light peak: beyond it the greys are taken as the peak's, so that the
+// step's estimators (levels from the profile's ends, the area under it) see the one edge and not
+// the band's far side. A profile that keeps rising, or falls only by noise, is left as it is.
+void cut_at_light_peak(std::span<double> greys) {
+  if (greys.size() < 2) return;
+  const auto peak = std::max_element(greys.begin(), greys.end());
+  const double rise = *peak - greys.front();
+  if (rise <= 0 || *peak - greys.back() <= kFallAfterPeakFraction * rise) return;
+  std::fill(peak + 1, greys.end(), *peak);
+}
+
 int profile_count(double length_px) {
   return std::clamp(static_cast<int>(length_px / kProfileSpacingPx), 4, kMaxProfiles);
 }
@@ -207,6 +223,7 @@ std::optional<Line2> measure_side(const cv::Mat& gray, const Eigen::Vector2d& a,
       grey_buffer.resize(profile.first);
       continue;
     }
+    cut_at_light_peak(std::span<double>(grey_buffer).subspan(profile.first, samples));
     dark_ends.push_back(greys_of(profile).front());
     light_ends.push_back(greys_of(profile).back());
     profiles.push_back(profile);
@@ -278,6 +295,7 @@ std::optional<Line2> measure_side(const cv::Mat& gray, const Eigen::Vector2d& a,
         }
         greys.push_back(*grey);
       }
+      cut_at_light_peak(greys);
       small_darks.push_back(greys.empty() ? dark_ends[i] : greys.front());
       small_lights.push_back(greys.empty() ? light_ends[i] : greys.back());
     }
@@ -304,6 +322,7 @@ std::optional<Line2> measure_side(const cv::Mat& gray, const Eigen::Vector2d& a,
         if (!grey) break;
         fine.push_back(*grey);
       }
+      cut_at_light_peak(fine);
       if (static_cast<int>(fine.size()) == 2 * fine_half + 1) {
         // The side's typical peak height, scaled to this profile's step and sample spacing.
         const double threshold = kPeakFraction * kBlurredSampleSpacingPx * step / width_px;

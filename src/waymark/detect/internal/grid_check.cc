@@ -16,6 +16,12 @@ constexpr int kSamples = 10;
 constexpr double kStepCells = 0.1;
 // Fewer measured cells than this in a quarter of the grid tell nothing there.
 constexpr int kMinCells = 2;
+// A quarter's shift may reach 0.1 cell, and at least this (px): a phone photo shrunk without a
+// low-pass filter puts every edge on a whole pixel, half a pixel off at worst, and so the border
+// that places the grid, which leaves up to a pixel between the two (opencv-doc's ChArUco photos,
+// 3 px cells: quarters 0.5 to 0.9 px off on markers that decode cleanly; 0.5 px lost 4 of their
+// 26 markers). An occluder's corner moves the grid by more.
+constexpr double kMinTolerancePx = 1.0;
 
 // The median; of an even count the mean of the middle two (with two cells in a quarter, the larger
 // alone would reject a grid for one noisy edge).
@@ -111,7 +117,7 @@ bool cell_edges_agree(const cv::Mat& gray, const Homography& grid_to_image,
     }
   }
   if (measured == 0) return true;
-  const double tolerance_px = std::max(0.5, 0.1 * cell_px_sum / measured);
+  const double tolerance_px = std::max(kMinTolerancePx, 0.1 * cell_px_sum / measured);
   for (const auto& quarter : shifts) {
     for (const std::vector<double>& along_axis : quarter) {
       if (static_cast<int>(along_axis.size()) < kMinCells) continue;

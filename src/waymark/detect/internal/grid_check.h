@@ -20,7 +20,7 @@ namespace waymark::internal {
 // with their expected colour) gives the grid's local shift along that axis: the mean displacement
 // of its two edges, each measured at its midpoint from the area under a normalised profile across
 // it (as for the sides); the mean cancels blur, which moves the two edges oppositely. Per quarter
-// of the grid the median shift along each axis must stay under max(0.5 px, 0.1 cell).
+// of the grid the median shift along each axis must stay under max(1 px, 0.1 cell).
 bool cell_edges_agree(const cv::Mat& gray, const Homography& grid_to_image,
                       const MarkerFamily& family, std::uint64_t sampled_code,
                       const CellGreys& greys, const GreyLevels& levels);
