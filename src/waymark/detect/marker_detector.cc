@@ -45,6 +45,9 @@ struct Layout {
   int border_offset = 0;
   int border_side = 0;
   bool dark_inside = true;
+  // Whether the families' reference cells include the quiet ring (a printed square that ends in a
+  // black ring, family.h); all families of a layout share it.
+  bool quiet_ring = true;
   std::vector<std::size_t> decoders;  // indices into Impl::decoders
 };
 
@@ -148,10 +151,14 @@ struct MarkerDetector::Impl {
       };
       auto it = std::find_if(layouts.begin(), layouts.end(), same);
       if (it == layouts.end()) {
+        const auto references = family.reference_cells();
+        const bool quiet_ring = std::any_of(references.begin(), references.end(),
+                                            [](const ReferenceCell& r) { return r.cell.x < 0; });
         layouts.push_back(Layout{family.grid_cells(),
                                  family.border_offset_cells(),
                                  family.border_side_cells(),
                                  dark_inside,
+                                 quiet_ring,
                                  {}});
         it = layouts.end() - 1;
       }
@@ -205,7 +212,7 @@ std::optional<Found> MarkerDetector::Impl::read_quad(const cv::Mat& gray,
                                 corners);
     if (!grid_to_image) continue;
     const std::optional<internal::CellGreys> greys =
-        internal::sample_cells(gray, *grid_to_image, layout.cells);
+        internal::sample_cells(gray, *grid_to_image, layout.cells, layout.quiet_ring);
     if (!greys) continue;
     for (std::size_t index : layout.decoders) {
       const std::optional<internal::DecodedCells> decoded = decoders[index].decode(*greys, limits);

@@ -79,5 +79,30 @@ TEST(MarkerDetectorIds, CircleTagsReadWithTheCellsOutsideTheCircleWhite) {
   }
 }
 
+// A reversed border is found by the light square inside its black ring and decoded from cells
+// inside the printed square only, so it reads with no quiet zone in the image (ViSP's 41h12
+// rendered turned by 45 degrees, its corners at the image's top edge); a black border needs the
+// light ring around it.
+TEST(MarkerDetectorIds, ReversedBordersReadWithTheirQuietZoneOutsideTheImage) {
+  for (const std::string_view name : {"apriltag_41h12", "apriltag_52h13", "apriltag_36h11"}) {
+    SCOPED_TRACE(std::string(name));
+    const MarkerFamily& family = marker_family(name);
+    MarkerDetectorOptions options;
+    options.families = {std::string(name)};
+    const MarkerDetector detector(options);
+    const test::MarkerSheet sheet = test::draw_marker_sheet(family, 5, 1, 4);
+    // The printed square alone: the sheet's one-cell quiet zone cropped off.
+    const int side = family.grid_cells() * 4;
+    const cv::Mat printed = sheet.gray(cv::Rect(4, 4, side, side)).clone();
+    const std::vector<MarkerDetection> found = detector.detect(view_of(printed));
+    if (family.border_polarity() == BorderPolarity::kWhiteInside) {
+      ASSERT_EQ(found.size(), 1u);
+      EXPECT_EQ(found[0].id, 5);
+    } else {
+      EXPECT_TRUE(found.empty());
+    }
+  }
+}
+
 }  // namespace
 }  // namespace waymark

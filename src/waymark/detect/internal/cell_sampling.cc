@@ -7,13 +7,15 @@
 namespace waymark::internal {
 
 std::optional<CellGreys> sample_cells(const cv::Mat& gray, const Homography& grid_to_image,
-                                      int cells) {
+                                      int cells, bool quiet_ring) {
   const GrayImageView image = view_of(gray);
   static constexpr double kOffsets[5][2] = {
       {0, 0}, {-0.2, -0.2}, {0.2, -0.2}, {0.2, 0.2}, {-0.2, 0.2}};
   CellGreys greys(cells);
-  for (int y = -1; y <= cells; ++y) {
-    for (int x = -1; x <= cells; ++x) {
+  const int first = quiet_ring ? -1 : 0;
+  const int last = quiet_ring ? cells : cells - 1;
+  for (int y = first; y <= last; ++y) {
+    for (int x = first; x <= last; ++x) {
       double sum = 0;
       double lo = 255;
       double hi = 0;

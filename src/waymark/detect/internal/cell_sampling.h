@@ -37,8 +37,11 @@ class CellGreys {
 // Each cell's grey is the mean of five bilinear samples (its centre and four points 0.2 cell
 // from it), which smooths noise without reaching into neighbouring cells under moderate blur.
 // `grid_to_image` maps grid coordinates (cell (x, y) spans [x, x+1] x [y, y+1]) to pixels.
-// nullopt when a sample falls outside the image.
+// `quiet_ring`: sample the ring of quiet-zone cells too; without it their greys are left 0 (a
+// reversed border's decoder never reads them, and a marker whose quiet zone leaves the image, a
+// 41h12 turned 45 degrees near the top edge, is still read). nullopt when a sample falls outside
+// the image.
 std::optional<CellGreys> sample_cells(const cv::Mat& gray, const Homography& grid_to_image,
-                                      int cells);
+                                      int cells, bool quiet_ring);
 
 }  // namespace waymark::internal
