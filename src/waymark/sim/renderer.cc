@@ -236,6 +236,7 @@ RenderedImage render(const Scene& scene, std::uint64_t seed) {
   sim_internal::paint_occluders(scene.occluders, image);
   sim_internal::apply_blur(scene.blur, image);
   sim_internal::add_noise(scene.noise_sigma_grey, seed, image);
+  sim_internal::apply_sharpening(scene.sharpening, image);
 
   RenderedImage rendered;
   rendered.gray = sim_internal::quantize(image);

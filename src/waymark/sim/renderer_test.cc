@@ -425,6 +425,69 @@ TEST(Renderer, BlurKeepsTheSquareCentred) {
   EXPECT_LT((centroid(sharp.gray) - centroid(blurred.gray)).norm(), 0.01);
 }
 
+// A grey card (192) over a darker background (64) whose left edge projects onto the image
+// column `edge_u` (a vertical edge; the card covers every pixel right of it).
+Scene step_edge_scene(double edge_u) {
+  Scene scene;
+  scene.camera = Camera(300, 300, edge_u, 119.5, 320, 240);
+  scene.background.grey = 64;
+  TargetPrint card;
+  card.gray = cv::Mat(1, 1, CV_8UC1, cv::Scalar(192));
+  card.metres_per_pixel = 1;
+  card.top_left_in_target_m = {0, 0.5};  // x from 0 (the optical axis) to 1 m at 0.5 m
+  scene.targets.push_back({"card", card, Rigid3::from_rpy_deg({180, 0, 0}, {0, 0, 0.5})});
+  return scene;
+}
+
+// The edge's position along row `v`, from the row's coverage: the summed brightness above the
+// dark side, in units of the step, counted back from the row's end. Exact for a box-filtered
+// step, and unchanged by any symmetric filter that keeps the mean.
+double edge_position(const cv::Mat& gray, int v) {
+  double covered = 0;
+  for (int u = 0; u < gray.cols; ++u) covered += (gray.at<std::uint8_t>(v, u) - 64.0) / 128.0;
+  return gray.cols - 0.5 - covered;
+}
+
+TEST(Renderer, SharpeningOvershootsBothSidesOfAnEdgeAndKeepsItInPlace) {
+  // On a pixel boundary (between columns 159 and 160): the pixels beside the edge overshoot by
+  // amount * step * (1 - w0) / 2, w0 the centre weight of the sampled Gaussian.
+  Scene scene = step_edge_scene(159.5);
+  scene.sharpening = {0.8, 1.0};
+  double weight_sum = 0;
+  for (int k = -4; k <= 4; ++k) weight_sum += std::exp(-0.5 * k * k);
+  const double overshoot = 0.8 * 128 * (1 - 1 / weight_sum) / 2;  // 30.8
+  const cv::Mat gray = render(scene, 1).gray;
+  for (int v = 100; v < 140; v += 13) {
+    EXPECT_NEAR(gray.at<std::uint8_t>(v, 159), 64 - overshoot, 1.0);
+    EXPECT_NEAR(gray.at<std::uint8_t>(v, 160), 192 + overshoot, 1.0);
+    // Far from the edge the mask does nothing.
+    EXPECT_EQ(gray.at<std::uint8_t>(v, 150), 64);
+    EXPECT_EQ(gray.at<std::uint8_t>(v, 170), 192);
+  }
+  // Anywhere between pixel centres the edge stays where the unsharpened render has it, on both
+  // sides darker and lighter than the flat greys, and the same scene gives the same bytes.
+  for (const double edge_u : {159.5, 159.2, 160.85}) {
+    Scene sharp = step_edge_scene(edge_u);
+    sharp.sharpening = {1.2, 1.5};
+    const cv::Mat plain = render(step_edge_scene(edge_u), 1).gray;
+    const cv::Mat sharpened = render(sharp, 1).gray;
+    EXPECT_EQ(cv::countNonZero(sharpened != render(sharp, 1).gray), 0);
+    for (int v = 100; v < 140; v += 13) {
+      EXPECT_NEAR(edge_position(plain, v), edge_u, 0.01);
+      EXPECT_NEAR(edge_position(sharpened, v), edge_u, 0.03) << edge_u;
+      double lo = 255, hi = 0;
+      for (int u = 150; u < 170; ++u) {
+        lo = std::min<double>(lo, sharpened.at<std::uint8_t>(v, u));
+        hi = std::max<double>(hi, sharpened.at<std::uint8_t>(v, u));
+      }
+      EXPECT_LT(lo, 64 - 20);
+      EXPECT_GT(hi, 192 + 20);
+    }
+  }
+  scene.sharpening.radius_px = 0;
+  EXPECT_THROW(render(scene, 1), InvalidArgument);
+}
+
 TEST(Renderer, LightingScalesInkAndPaper) {
   Scene scene;
   scene.camera = pinhole_camera();

@@ -40,6 +40,13 @@ void Blur::validate() const {
   require(std::isfinite(motion_angle_deg), "blur motion_angle_deg must be finite");
 }
 
+void Sharpening::validate() const {
+  require(std::isfinite(amount) && amount >= 0 && amount <= 10,
+          "sharpening amount must be in 0..10 (0 = off)");
+  require(std::isfinite(radius_px) && radius_px > 0 && radius_px <= 20,
+          "sharpening radius_px must be in (0, 20] px");
+}
+
 Occluder Occluder::circle(const Eigen::Vector2d& centre_px, double radius_px, double grey) {
   require(radius_px > 0 && std::isfinite(radius_px), "occluder circle radius must be > 0");
   // Enough vertices that the polygon departs from the circle by < 0.01 px: the sagitta of a
@@ -130,6 +137,7 @@ void Scene::validate() const {
   blur.validate();
   require(std::isfinite(noise_sigma_grey) && noise_sigma_grey >= 0,
           "scene noise_sigma_grey must be >= 0");
+  sharpening.validate();
   for (std::size_t i = 0; i < shadows.size(); ++i) {
     try {
       shadows[i].validate();

@@ -1,6 +1,7 @@
 #pragma once
 // What the synthetic renderer draws: planar targets seen by a camera, over a background, under
-// a lighting model, with blur, sensor noise, occluders and JPEG compression. Every field is in
+// a lighting model, with blur, sensor noise, sharpening, occluders and JPEG compression. Every
+// field is in
 // the conventions of DESIGN.md (pixel (0,0) is the centre of the top-left pixel; grey levels
 // 0 = black .. 255 = white; metres and the camera frame of OpenCV). A Scene is a plain value:
 // build one in code, or load one from a YAML scene file (sim/scene_file.h).
@@ -11,8 +12,10 @@
 //   3. shadows: the lit image multiplied by each shadow's factor inside its polygon
 //   4. occluders painted with their own grey (they are not lit)
 //   5. Gaussian blur, then linear motion blur
-//   6. Gaussian sensor noise, rounding and saturation to 0..255
-//   7. JPEG compression (optional)
+//   6. Gaussian sensor noise
+//   7. sharpening (an unsharp mask, as a phone's image pipeline applies after the sensor),
+//      then rounding and saturation to 0..255
+//   8. JPEG compression (optional)
 
 #include <cstdint>
 #include <string>
@@ -75,6 +78,21 @@ struct Blur {
   void validate() const;
 };
 
+// The sharpening a phone's image pipeline applies to every photo after demosaicing and noise
+// reduction and before JPEG: an unsharp mask
+//   out = in + amount * (in - gaussian(in, radius_px)),
+// which leaves a light halo beside the light side of every edge and a dark one beside its dark
+// side (amount * step * (1 - w0) / 2 at the pixels next to a step on a pixel boundary, w0 the
+// kernel's centre weight: 0.3 * amount * step for radius 1 px), steepens blurred edges and
+// amplifies the sensor noise with them. The kernel is symmetric, so no edge moves. Off when
+// amount is 0 (the default).
+struct Sharpening {
+  double amount = 0.0;     // >= 0, <= 10; phones use about 0.3..1.5
+  double radius_px = 1.0;  // standard deviation of the Gaussian, px, in (0, 20]
+
+  void validate() const;
+};
+
 // A shape drawn over the rendered image in a flat grey (a hand, a cable, a sticker). Keypoints
 // inside it are reported not visible. The edge is anti-aliased.
 struct Occluder {
@@ -130,6 +148,7 @@ struct Scene {
   Blur blur;
   // Standard deviation of additive Gaussian sensor noise, grey levels. Default 0 (none).
   double noise_sigma_grey = 0.0;
+  Sharpening sharpening;
   std::vector<Shadow> shadows;
   std::vector<Occluder> occluders;
   // JPEG quality 1..100 applied to the final image; 0 = no compression (default).

@@ -174,6 +174,17 @@ Blur parse_blur(const YamlFields& f, const YAML::Node& node) {
   return blur;
 }
 
+Sharpening parse_sharpening(const YamlFields& f, const YAML::Node& node) {
+  f.expect_map(node, "sharpening", {"amount", "radius_px"});
+  Sharpening sharpening;
+  sharpening.amount = f.number(f.require(node, "sharpening", "amount"), "sharpening.amount");
+  if (const YAML::Node v = node["radius_px"]) {
+    sharpening.radius_px = f.number(v, "sharpening.radius_px");
+  }
+  at_line(f, node, "sharpening", [&] { sharpening.validate(); });
+  return sharpening;
+}
+
 Occluder parse_occluder(const YamlFields& f, const YAML::Node& node, const std::string& field) {
   f.expect_map(node, field, {"polygon_px", "circle", "rectangle", "grey"});
   const double grey = f.number(f.require(node, field, "grey"), field + ".grey");
@@ -249,9 +260,10 @@ std::string frame_file_name(int index) {
 
 SceneSequence parse_root(const YamlFields& f, const YAML::Node& root,
                          const std::filesystem::path& base_folder) {
-  f.expect_map(root, "",
-               {"camera", "targets", "background", "lighting", "blur", "noise_sigma_grey",
-                "occluders", "jpeg_quality", "supersample", "edge_supersample", "seed", "frames"});
+  f.expect_map(
+      root, "",
+      {"camera", "targets", "background", "lighting", "blur", "noise_sigma_grey", "sharpening",
+       "occluders", "jpeg_quality", "supersample", "edge_supersample", "seed", "frames"});
   SceneSequence sequence;
   Scene& scene = sequence.scene;
   scene.camera = parse_camera(f, f.require(root, "", "camera"));
@@ -264,6 +276,7 @@ SceneSequence parse_root(const YamlFields& f, const YAML::Node& root,
   if (const YAML::Node n = root["noise_sigma_grey"]) {
     scene.noise_sigma_grey = f.number(n, "noise_sigma_grey");
   }
+  if (const YAML::Node n = root["sharpening"]) scene.sharpening = parse_sharpening(f, n);
   if (const YAML::Node n = root["occluders"]) {
     if (!n.IsSequence()) f.fail(n, "occluders", "expected a list of occluders");
     for (std::size_t i = 0; i < n.size(); ++i) {

@@ -40,6 +40,9 @@
 //       peak_grey: 200             REQUIRED in a specular
 //   blur: {gaussian_sigma_px: 0, motion_length_px: 0, motion_angle_deg: 0}
 //   noise_sigma_grey: 0            Gaussian sensor noise, grey levels
+//   sharpening:                    a phone's unsharp mask after the noise; default none
+//     amount: 0.8                  REQUIRED in a sharpening; 0 = off
+//     radius_px: 1                 the Gaussian's standard deviation, px
 //   occluders:                     each exactly one of polygon_px, circle, rectangle
 //     - polygon_px: [[10, 10], [80, 20], [40, 90]]
 //       grey: 40                   REQUIRED, 0..255

@@ -87,6 +87,22 @@ TEST(SceneFile, SmallSceneParsesPosesBothWays) {
   EXPECT_NEAR(first.rpy_deg().x(), 180, 1e-9);
 }
 
+TEST(SceneFile, SharpeningIsReadAndChecked) {
+  const SceneSequence sequence = parse_scene_yaml(
+      kSmallScene + "sharpening: {amount: 0.8, radius_px: 1.5}\n", "scene.yaml", ".");
+  EXPECT_EQ(sequence.scene.sharpening.amount, 0.8);
+  EXPECT_EQ(sequence.scene.sharpening.radius_px, 1.5);
+  EXPECT_EQ(parse_scene_yaml(kSmallScene + "sharpening: {amount: 0.5}\n", "scene.yaml", ".")
+                .scene.sharpening.radius_px,
+            Sharpening().radius_px);
+  EXPECT_NE(format_error(kSmallScene + "sharpening: {radius_px: 1}\n")
+                .find("scene.yaml:19: sharpening.amount: missing"),
+            std::string::npos);
+  EXPECT_NE(format_error(kSmallScene + "sharpening: {amount: -1}\n")
+                .find("sharpening amount must be in 0..10"),
+            std::string::npos);
+}
+
 TEST(SceneFile, TypoedKeyNamesTheFieldAndLine) {
   const std::string message = format_error(replaced(kSmallScene, "  fy: 150", "  fyy: 150"));
   EXPECT_NE(message.find("scene.yaml:3: camera.fyy: unknown field"), std::string::npos) << message;

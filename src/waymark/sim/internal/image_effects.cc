@@ -126,6 +126,14 @@ void add_noise(double sigma_grey, std::uint64_t seed, cv::Mat& image) {
   }
 }
 
+void apply_sharpening(const Sharpening& sharpening, cv::Mat& image) {
+  if (!(sharpening.amount > 0)) return;
+  cv::Mat blurred;
+  cv::GaussianBlur(image, blurred, cv::Size(0, 0), sharpening.radius_px, sharpening.radius_px,
+                   cv::BORDER_REFLECT_101);
+  cv::addWeighted(image, 1 + sharpening.amount, blurred, -sharpening.amount, 0, image);
+}
+
 cv::Mat quantize(const cv::Mat& image) {
   cv::Mat gray;
   image.convertTo(gray, CV_8UC1);  // rounds to nearest and saturates

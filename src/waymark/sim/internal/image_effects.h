@@ -16,6 +16,8 @@ void paint_occluders(const std::vector<Occluder>& occluders, cv::Mat& image);
 void apply_blur(const Blur& blur, cv::Mat& image);
 // Adds zero-mean Gaussian noise of `sigma_grey`, drawn from a generator seeded with `seed`.
 void add_noise(double sigma_grey, std::uint64_t seed, cv::Mat& image);
+// The unsharp mask of Sharpening (nothing when its amount is 0).
+void apply_sharpening(const Sharpening& sharpening, cv::Mat& image);
 // Rounds to the nearest grey level and saturates to 0..255: CV_32F -> CV_8UC1.
 cv::Mat quantize(const cv::Mat& image);
 // Encodes and decodes as JPEG at `quality` (1..100).
