@@ -1,5 +1,6 @@
 waymark_add_module(boards
   SOURCES checkerboard.cc checkerboard_centre.cc target_spec.cc
+          charuco_print.cc
           checkerboard_sheet.cc
           checkerboard_detector.cc
           internal/binomial_blur.cc
@@ -9,13 +10,14 @@ waymark_add_module(boards
           internal/point_buckets.cc
           internal/saddle_candidates.cc
           internal/x_junction.cc
-  DEPENDS waymark_core opencv_imgproc
+  DEPENDS waymark_core waymark_markers opencv_imgproc
           waymark_io)
 
 if(WAYMARK_BUILD_TESTS)
   waymark_add_test(boards checkerboard_test.cc)
   waymark_add_test(boards checkerboard_centre_test.cc)
   waymark_add_test(boards checkerboard_sheet_test.cc)
+  waymark_add_test(boards charuco_print_test.cc DEPENDS opencv_aruco)
   waymark_add_test(boards checkerboard_detector_test.cc DEPENDS waymark_sim)
   waymark_add_test(boards internal/binomial_blur_test.cc DEPENDS opencv_imgproc)
   waymark_add_test(boards checkerboard_detector_photos_test.cc DEPENDS opencv_calib3d opencv_imgcodecs)
