@@ -6,6 +6,7 @@ waymark_add_module(sim
     internal/pixel_sampler.cc
     internal/placed_target.cc
     internal/ray_grid.cc
+    internal/view_geometry.cc
     internal/view_randomness.cc
     internal/yaml_fields.cc
     renderer.cc
@@ -13,6 +14,7 @@ waymark_add_module(sim
     scene_file.cc
     checkerboard_views.cc
     marker_views.cc
+    charuco_views.cc
     target_print_from_spec.cc
   DEPENDS waymark_boards waymark_markers waymark_io waymark_core opencv_imgproc opencv_imgcodecs
           yaml-cpp nlohmann_json::nlohmann_json)
@@ -21,4 +23,5 @@ if(WAYMARK_BUILD_TESTS)
   waymark_add_test(sim ray_grid_test.cc)
   waymark_add_test(sim scene_file_test.cc)
   waymark_add_test(sim marker_views_test.cc)
+  waymark_add_test(sim charuco_views_test.cc)
 endif()

@@ -17,12 +17,14 @@
 #include <waymark/core/rigid3.h>
 #include <waymark/markers/marker_geometry.h>
 #include <waymark/markers/marker_print.h>
+#include <waymark/sim/internal/view_geometry.h>
 #include <waymark/sim/internal/view_randomness.h>
 
 namespace waymark {
 namespace {
 
 using Quad = std::array<Eigen::Vector2d, 4>;
+using sim_internal::deg_to_rad;
 using sim_internal::Draw;
 using sim_internal::draw_varied_conditions;
 
@@ -35,9 +37,6 @@ constexpr int kPlacementAttempts = 4000;
 // cable would; for reversed borders the ring lies between data cells, so they stay on it.
 constexpr double kOccluderPadCells = 0.5;
 constexpr double kMaxOccludedFraction = 0.3;
-
-double deg_to_rad(double deg) { return deg * std::numbers::pi / 180.0; }
-double rad_to_deg(double rad) { return rad * 180.0 / std::numbers::pi; }
 
 double polygon_area(const std::vector<Eigen::Vector2d>& polygon) {
   double twice = 0;
@@ -85,20 +84,6 @@ Quad cell_square(const SquareMap& map, double grid, double lo, double hi) {
           map(lo / grid, hi / grid)};
 }
 
-// Facing the camera along the line of sight `ray` (z toward the camera, y up in the image),
-// turned in its plane by `spin` and tilted by `tilt` about an in-plane axis at angle `axis`, so
-// the angle between its normal and the line of sight is `tilt` wherever it is in the image.
-Eigen::Quaterniond marker_rotation(const Eigen::Vector3d& ray, double spin_rad, double tilt_rad,
-                                   double axis_rad) {
-  const Eigen::Quaterniond to_ray =
-      Eigen::Quaterniond::FromTwoVectors(Eigen::Vector3d::UnitZ(), ray.normalized());
-  const Eigen::Quaterniond facing =
-      to_ray * Eigen::AngleAxisd(std::numbers::pi, Eigen::Vector3d::UnitX());
-  const Eigen::Vector3d tilt_axis(std::cos(axis_rad), std::sin(axis_rad), 0);
-  return facing * Eigen::AngleAxisd(tilt_rad, tilt_axis) *
-         Eigen::AngleAxisd(spin_rad, Eigen::Vector3d::UnitZ());
-}
-
 struct Placed {
   const MarkerFamily* family = nullptr;
   Rigid3 camera_from_marker;
@@ -136,8 +121,8 @@ std::optional<Placed> try_place(Draw& draw, const MarkerViewSpec& spec, const Ca
   const Eigen::Vector2d centre_px(draw.uniform(0, camera.width_px() - 1),
                                   draw.uniform(0, camera.height_px() - 1));
   const Eigen::Vector3d ray = camera.ray(centre_px);
-  const Eigen::Quaterniond rotation = marker_rotation(ray, deg_to_rad(draw.uniform(0, 360)),
-                                                      tilt_rad, deg_to_rad(draw.uniform(0, 360)));
+  const Eigen::Quaterniond rotation = sim_internal::facing_rotation(
+      ray, deg_to_rad(draw.uniform(0, 360)), tilt_rad, deg_to_rad(draw.uniform(0, 360)));
   const double distance_m = camera.fx_px() * spec.marker_side_m / side_px;
   Placed p;
   p.family = &family;
@@ -158,9 +143,7 @@ std::optional<Placed> try_place(Draw& draw, const MarkerViewSpec& spec, const Ca
   }
   // Perspective makes the seen side depart a little from the drawn one; keep the bucket honest.
   if (p.side_px < spec.min_side_px || p.side_px > spec.max_side_px) return std::nullopt;
-  const Eigen::Vector3d normal = p.camera_from_marker.rotation() * Eigen::Vector3d::UnitZ();
-  const Eigen::Vector3d to_camera = -p.camera_from_marker.translation_m().normalized();
-  p.tilt_deg = rad_to_deg(std::acos(std::clamp(normal.dot(to_camera), -1.0, 1.0)));
+  p.tilt_deg = sim_internal::seen_tilt_deg(p.camera_from_marker);
   return p;
 }
 
@@ -183,45 +166,6 @@ std::vector<Placed> place_markers(Draw& draw, const MarkerViewSpec& spec, const 
     placed.push_back(*p);
   }
   return placed;
-}
-
-std::vector<int> draw_ids(Draw& draw, const MarkerViewSpec& spec, const MarkerFamily& family,
-                          int count) {
-  std::vector<int> pool = spec.ids;
-  if (pool.empty()) {
-    std::set<int> chosen;
-    std::vector<int> ids;
-    while (static_cast<int>(ids.size()) < count) {
-      const int id = draw.below(family.code_count());
-      if (chosen.insert(id).second) ids.push_back(id);
-    }
-    return ids;
-  }
-  for (int i = 0; i < count; ++i) {
-    std::swap(pool[i], pool[i + draw.below(static_cast<int>(pool.size()) - i)]);
-  }
-  pool.resize(static_cast<std::size_t>(count));
-  return pool;
-}
-
-void draw_background(Draw& draw, const MarkerViewSpec& spec, Background& background) {
-  using Kind = MarkerViewSpec::BackgroundKind;
-  using sim_internal::BackgroundChoice;
-  BackgroundChoice choice = BackgroundChoice::kTexture;
-  switch (spec.background) {
-    case Kind::kMixed:
-      choice = sim_internal::draw_background_choice(draw, !spec.background_photos.empty());
-      break;
-    case Kind::kPhoto:
-      choice = BackgroundChoice::kPhoto;  // validate() demands photos
-      break;
-    case Kind::kUniform:
-      choice = BackgroundChoice::kUniform;
-      break;
-    case Kind::kTexture:
-      break;
-  }
-  sim_internal::draw_background(draw, choice, spec.background_photos, background);
 }
 
 // Conditions and the stressors that act on the whole image (light, blur, noise). The hot spot of
@@ -458,7 +402,8 @@ MarkerView random_marker_view(const MarkerViewSpec& spec, std::uint64_t seed) {
     const MarkerFamily& family = marker_family(spec.families[f]);
     std::vector<std::size_t> mine;
     for (std::size_t i = f; i < placed.size(); i += spec.families.size()) mine.push_back(i);
-    const std::vector<int> ids = draw_ids(draw, spec, family, static_cast<int>(mine.size()));
+    const std::vector<int> ids = sim_internal::draw_distinct_ids(
+        draw, spec.ids, family.code_count(), static_cast<int>(mine.size()));
     for (std::size_t k = 0; k < mine.size(); ++k) {
       markers[mine[k]].family = &family;
       markers[mine[k]].id = ids[k];
@@ -469,7 +414,8 @@ MarkerView random_marker_view(const MarkerViewSpec& spec, std::uint64_t seed) {
                              print_marker(*markers[i].family, markers[i].id, spec.marker_side_m, 1),
                              placed[i].camera_from_marker});
   }
-  draw_background(draw, spec, scene.background);
+  sim_internal::draw_view_background(draw, spec.background, spec.background_photos,
+                                     scene.background);
   apply_image_stressors(draw, spec, placed, scene);
   for (std::size_t i = 0; i < placed.size(); ++i) {
     if (spec.stressors.shadow_edge) add_shadow(draw, placed[i], scene);
@@ -505,7 +451,8 @@ cv::Mat random_empty_marker_view(const MarkerViewSpec& spec, std::uint64_t seed)
   Draw draw(seed);
   Scene scene;
   scene.camera = view_camera(spec);
-  draw_background(draw, spec, scene.background);
+  sim_internal::draw_view_background(draw, spec.background, spec.background_photos,
+                                     scene.background);
   apply_image_stressors(draw, spec, {}, scene);
   return render(scene, draw.bits()).gray;
 }

@@ -1,6 +1,8 @@
 #include <waymark/sim/internal/view_randomness.h>
 
 #include <cmath>
+#include <set>
+#include <utility>
 
 namespace waymark::sim_internal {
 namespace {
@@ -42,6 +44,34 @@ void draw_varied_conditions(Draw& draw, int width_px, int height_px, Scene& scen
   if (draw.chance(0.2)) scene.jpeg_quality = static_cast<int>(draw.uniform(60, 95));
 }
 
+void draw_phone_processing(Draw& draw, const PhoneProcessing& processing, Scene& scene) {
+  if (draw.chance(processing.sharpen_chance)) {
+    scene.sharpening.amount = draw.uniform(processing.min_amount, processing.max_amount);
+    scene.sharpening.radius_px = draw.uniform(0.8, 1.6);
+  }
+  scene.jpeg_quality =
+      static_cast<int>(std::lround(draw.uniform(processing.min_quality, processing.max_quality)));
+}
+
+std::vector<int> draw_distinct_ids(Draw& draw, const std::vector<int>& allowed, int code_count,
+                                   int count) {
+  std::vector<int> pool = allowed;
+  if (pool.empty()) {
+    std::set<int> chosen;
+    std::vector<int> ids;
+    while (static_cast<int>(ids.size()) < count) {
+      const int id = draw.below(code_count);
+      if (chosen.insert(id).second) ids.push_back(id);
+    }
+    return ids;
+  }
+  for (int i = 0; i < count; ++i) {
+    std::swap(pool[i], pool[i + draw.below(static_cast<int>(pool.size()) - i)]);
+  }
+  pool.resize(static_cast<std::size_t>(count));
+  return pool;
+}
+
 BackgroundChoice draw_background_choice(Draw& draw, bool have_photos) {
   const double pick = draw.uniform(0, 1);
   if (pick < 0.3 && have_photos) return BackgroundChoice::kPhoto;
@@ -65,6 +95,26 @@ void draw_background(Draw& draw, BackgroundChoice choice, const std::vector<cv::
       background.grey = draw.uniform(60, 200);
       return;
   }
+}
+
+void draw_view_background(Draw& draw, MarkerViewSpec::BackgroundKind kind,
+                          const std::vector<cv::Mat>& photos, Background& background) {
+  using Kind = MarkerViewSpec::BackgroundKind;
+  BackgroundChoice choice = BackgroundChoice::kTexture;
+  switch (kind) {
+    case Kind::kMixed:
+      choice = draw_background_choice(draw, !photos.empty());
+      break;
+    case Kind::kPhoto:
+      choice = BackgroundChoice::kPhoto;  // the specs' validate() demands photos
+      break;
+    case Kind::kUniform:
+      choice = BackgroundChoice::kUniform;
+      break;
+    case Kind::kTexture:
+      break;
+  }
+  draw_background(draw, choice, photos, background);
 }
 
 }  // namespace waymark::sim_internal

@@ -1,7 +1,8 @@
 #pragma once
-// What the seeded view generators (checkerboard_views, marker_views) draw alike: the random
-// stream of a view, the "varied" conditions cameras meet, and the background, so every
-// synthetic set in tests and benchmarks varies in the same way.
+// What the seeded view generators (checkerboard_views, marker_views, charuco_views,
+// marker_object_views) draw alike: the random stream of a view, the "varied" conditions cameras
+// meet, a phone's processing, the background and marker ids, so every synthetic set in tests
+// and benchmarks varies in the same way.
 
 #include <cstdint>
 #include <random>
@@ -9,6 +10,7 @@
 
 #include <opencv2/core/mat.hpp>
 
+#include <waymark/sim/marker_views.h>
 #include <waymark/sim/scene.h>
 
 namespace waymark::sim_internal {
@@ -36,6 +38,23 @@ class Draw {
 // motion blur, noise up to 6 grey levels, JPEG.
 void draw_varied_conditions(Draw& draw, int width_px, int height_px, Scene& scene);
 
+// What a phone's image pipeline adds after the sensor: unsharp-mask sharpening (amount
+// min_amount..max_amount, radius 0.8..1.6 px) on `sharpen_chance` of the views and JPEG at a
+// quality in min_quality..max_quality (1..100).
+struct PhoneProcessing {
+  double sharpen_chance = 1.0;
+  double min_amount = 0.3;
+  double max_amount = 1.2;
+  int min_quality = 70;
+  int max_quality = 95;
+};
+void draw_phone_processing(Draw& draw, const PhoneProcessing& processing, Scene& scene);
+
+// `count` distinct ids of a family with `code_count` codes: from `allowed` when it is not
+// empty (it must hold at least `count` ids), else from all of them.
+std::vector<int> draw_distinct_ids(Draw& draw, const std::vector<int>& allowed, int code_count,
+                                   int count);
+
 enum class BackgroundChoice { kPhoto, kTexture, kUniform };
 // A photo (30 %, when there are photos), procedural clutter (50 %) or uniform grey (20 %).
 BackgroundChoice draw_background_choice(Draw& draw, bool have_photos);
@@ -43,5 +62,10 @@ BackgroundChoice draw_background_choice(Draw& draw, bool have_photos);
 // and mean grey 80-180, or a uniform grey of 60-200.
 void draw_background(Draw& draw, BackgroundChoice choice, const std::vector<cv::Mat>& photos,
                      Background& background);
+
+// The background a marker-view spec asks for (MarkerViewSpec::BackgroundKind; kMixed draws
+// the kind with draw_background_choice, kPhoto needs photos).
+void draw_view_background(Draw& draw, MarkerViewSpec::BackgroundKind kind,
+                          const std::vector<cv::Mat>& photos, Background& background);
 
 }  // namespace waymark::sim_internal
