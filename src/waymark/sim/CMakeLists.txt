@@ -15,6 +15,7 @@ waymark_add_module(sim
     checkerboard_views.cc
     marker_views.cc
     charuco_views.cc
+    marker_object_views.cc
     target_print_from_spec.cc
   DEPENDS waymark_boards waymark_markers waymark_io waymark_core opencv_imgproc opencv_imgcodecs
           yaml-cpp nlohmann_json::nlohmann_json)
@@ -24,4 +25,5 @@ if(WAYMARK_BUILD_TESTS)
   waymark_add_test(sim scene_file_test.cc)
   waymark_add_test(sim marker_views_test.cc)
   waymark_add_test(sim charuco_views_test.cc)
+  waymark_add_test(sim marker_object_views_test.cc)
 endif()
