@@ -219,6 +219,57 @@ TargetTruth truth_of(const Scene& scene, const std::vector<PlacedTarget>& target
   return truth;
 }
 
+// Steps 1-5 of scene.h: the image the optics form, before the sensor's noise (CV_32F).
+cv::Mat render_optics(const Scene& scene, const std::vector<PlacedTarget>& targets) {
+  cv::Mat image = sim_internal::render_background(scene.background, scene.camera.width_px(),
+                                                  scene.camera.height_px());
+  if (!targets.empty()) trace_targets(scene, targets, image);
+  sim_internal::apply_lighting(scene.lighting, image);
+  apply_shadows(scene.shadows, image);
+  sim_internal::paint_occluders(scene.occluders, image);
+  sim_internal::apply_blur(scene.blur, image);
+  return image;
+}
+
+// The scene at `factor` times its camera's resolution (Scene::downscale_factor): every
+// image-space field in the fine pixels, whose centres u' map to (u' + 0.5) / factor - 0.5.
+Scene fine_scene(const Scene& scene, int factor) {
+  Scene fine = scene;
+  fine.camera = scene.camera.scaled(factor);
+  const auto to_fine = [factor](Eigen::Vector2d& p) { p = (p.array() + 0.5) * factor - 0.5; };
+  for (Shadow& shadow : fine.shadows) {
+    std::for_each(shadow.polygon_px.begin(), shadow.polygon_px.end(), to_fine);
+  }
+  for (Occluder& occluder : fine.occluders) {
+    std::for_each(occluder.polygon_px.begin(), occluder.polygon_px.end(), to_fine);
+  }
+  to_fine(fine.lighting.specular_centre_px);
+  fine.lighting.specular_radius_px *= factor;
+  fine.blur.gaussian_sigma_px *= factor;
+  fine.blur.motion_length_px *= factor;
+  // The clutter is drawn for the camera's image (its density is per image pixel) and enlarged.
+  if (scene.background.kind == Background::Kind::kTexture) {
+    fine.background.kind = Background::Kind::kImage;
+    sim_internal::render_background(scene.background, scene.camera.width_px(),
+                                    scene.camera.height_px())
+        .convertTo(fine.background.image, CV_8UC1);
+  }
+  return fine;
+}
+
+// Each pixel of the camera's image is the fine pixel at its centre: with an odd factor, fine
+// pixel (u * factor + (factor - 1) / 2) is centred exactly on pixel u.
+cv::Mat nearest_downscale(const cv::Mat& fine, int factor, int width, int height) {
+  cv::Mat out(height, width, CV_32F);
+  const int offset = (factor - 1) / 2;
+  for (int v = 0; v < height; ++v) {
+    const float* row = fine.ptr<float>(v * factor + offset);
+    float* target = out.ptr<float>(v);
+    for (int u = 0; u < width; ++u) target[u] = row[u * factor + offset];
+  }
+  return out;
+}
+
 }  // namespace
 
 RenderedImage render(const Scene& scene, std::uint64_t seed) {
@@ -229,12 +280,10 @@ RenderedImage render(const Scene& scene, std::uint64_t seed) {
   targets.reserve(scene.targets.size());
   for (const SceneTarget& target : scene.targets) targets.emplace_back(target);
 
-  cv::Mat image = sim_internal::render_background(scene.background, width, height);
-  if (!targets.empty()) trace_targets(scene, targets, image);
-  sim_internal::apply_lighting(scene.lighting, image);
-  apply_shadows(scene.shadows, image);
-  sim_internal::paint_occluders(scene.occluders, image);
-  sim_internal::apply_blur(scene.blur, image);
+  const int factor = scene.downscale_factor;
+  cv::Mat image = factor == 1 ? render_optics(scene, targets)
+                              : nearest_downscale(render_optics(fine_scene(scene, factor), targets),
+                                                  factor, width, height);
   sim_internal::add_noise(scene.noise_sigma_grey, seed, image);
   sim_internal::apply_sharpening(scene.sharpening, image);
 

@@ -488,6 +488,41 @@ TEST(Renderer, SharpeningOvershootsBothSidesOfAnEdgeAndKeepsItInPlace) {
   EXPECT_THROW(render(scene, 1), InvalidArgument);
 }
 
+// Rendered finer and shrunk by nearest neighbour, each pixel sees a fifth of itself: the
+// square's edges step from ink to paper within one pixel, so each row's edge lands up to half
+// a pixel off, but they stay where the truth says on average over an edge that crosses the
+// pixel grid, and the truth is the camera's as given. An edge along the pixel grid keeps one
+// phase, so it is off by the same amount all along.
+TEST(Renderer, DownscaledRenderStairStepsEdgesAboutTheirTruth) {
+  for (const auto& [pose, crosses_grid] :
+       {std::pair{generic_pose(), true}, std::pair{axis_aligned_pose(), false}}) {
+    const Scene exact = square_scene(pinhole_camera(), pose);
+    Scene downscaled = exact;
+    downscaled.downscale_factor = 5;
+    const RenderedImage rendered = render(downscaled, 1);
+    EXPECT_EQ(rendered.truth.front().keypoints_px, render(exact, 1).truth.front().keypoints_px);
+    const EdgeErrors errors = measure_edges(downscaled, rendered.gray);
+    ASSERT_GT(errors.rows, 100);
+    EXPECT_LT(errors.max_abs_px, 0.5 + 0.1);
+    if (crosses_grid) {
+      EXPECT_GT(errors.max_abs_px, 0.3);
+      EXPECT_LT(std::abs(errors.mean_px), 0.03);
+    }
+  }
+  // The image-space fields follow: a shadow over the left half dims the same pixels.
+  Scene shaded;
+  shaded.camera = pinhole_camera();
+  shaded.background.grey = 200;
+  Shadow shadow;
+  shadow.polygon_px = {{-10, -10}, {100.25, -10}, {100.25, 250}, {-10, 250}};
+  shadow.factor = 0.5;
+  shaded.shadows.push_back(shadow);
+  shaded.downscale_factor = 3;
+  const cv::Mat gray = render(shaded, 1).gray;
+  EXPECT_EQ(gray.at<std::uint8_t>(120, 98), 100);
+  EXPECT_EQ(gray.at<std::uint8_t>(120, 102), 200);
+}
+
 TEST(Renderer, LightingScalesInkAndPaper) {
   Scene scene;
   scene.camera = pinhole_camera();

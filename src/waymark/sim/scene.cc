@@ -154,6 +154,9 @@ void Scene::validate() const {
   }
   require(jpeg_quality >= 0 && jpeg_quality <= 100,
           "scene jpeg_quality must be 0 (off) or 1..100, got " + std::to_string(jpeg_quality));
+  require(downscale_factor >= 1 && downscale_factor <= 9 && downscale_factor % 2 == 1,
+          "scene downscale_factor must be 1 (off), 3, 5, 7 or 9, got " +
+              std::to_string(downscale_factor));
   require(supersample >= 1 && supersample <= 16,
           "scene supersample must be 1..16, got " + std::to_string(supersample));
   require(edge_supersample >= supersample && edge_supersample <= 64,

@@ -12,6 +12,8 @@
 //   3. shadows: the lit image multiplied by each shadow's factor inside its polygon
 //   4. occluders painted with their own grey (they are not lit)
 //   5. Gaussian blur, then linear motion blur
+//   (steps 1-5 at downscale_factor times the camera's resolution, then resized down to it
+//   by nearest neighbour; off by default)
 //   6. Gaussian sensor noise
 //   7. sharpening (an unsharp mask, as a phone's image pipeline applies after the sensor),
 //      then rounding and saturation to 0..255
@@ -153,6 +155,18 @@ struct Scene {
   std::vector<Occluder> occluders;
   // JPEG quality 1..100 applied to the final image; 0 = no compression (default).
   int jpeg_quality = 0;
+  // A photo shrunk by a phone or an editor without a low-pass filter (a nearest-neighbour
+  // resize): steps 1-5 are rendered at downscale_factor times the camera's resolution (blur,
+  // shadows, occluders and the hot spot scaled with it; a texture background is drawn at the
+  // camera's size and enlarged), and each output pixel is the fine pixel at its centre, the
+  // mean over a square of 1 / downscale_factor px. Edges come out as single steps between ink
+  // and paper with no grey between, placed to the nearest pixel, so they stair-step along their
+  // length by up to half a pixel, and fine patterns alias: what OpenCV's ChArUco tutorial
+  // photos show (a black square's edge there goes from 222 to 48 grey in one pixel). The factor
+  // is odd, so each fine pixel is centred on its output pixel and the ground truth is that of
+  // the camera as given.
+  // 1 = off (default), 3, 5, 7 or 9; cost ~ factor^2.
+  int downscale_factor = 1;
   // Each output pixel is the mean of the scene over the pixel's square: the box filter of an
   // ideal sensor pixel. Where a single target can be seen about a pixel (the usual case) that
   // mean is computed exactly, as the area of the pixel each print pixel covers. Elsewhere

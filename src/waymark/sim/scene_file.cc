@@ -260,10 +260,10 @@ std::string frame_file_name(int index) {
 
 SceneSequence parse_root(const YamlFields& f, const YAML::Node& root,
                          const std::filesystem::path& base_folder) {
-  f.expect_map(
-      root, "",
-      {"camera", "targets", "background", "lighting", "blur", "noise_sigma_grey", "sharpening",
-       "occluders", "jpeg_quality", "supersample", "edge_supersample", "seed", "frames"});
+  f.expect_map(root, "",
+               {"camera", "targets", "background", "lighting", "blur", "noise_sigma_grey",
+                "sharpening", "occluders", "jpeg_quality", "downscale_factor", "supersample",
+                "edge_supersample", "seed", "frames"});
   SceneSequence sequence;
   Scene& scene = sequence.scene;
   scene.camera = parse_camera(f, f.require(root, "", "camera"));
@@ -284,6 +284,7 @@ SceneSequence parse_root(const YamlFields& f, const YAML::Node& root,
     }
   }
   scene.jpeg_quality = parse_int_field(f, root, "jpeg_quality", scene.jpeg_quality);
+  scene.downscale_factor = parse_int_field(f, root, "downscale_factor", scene.downscale_factor);
   scene.supersample = parse_int_field(f, root, "supersample", scene.supersample);
   scene.edge_supersample = parse_int_field(f, root, "edge_supersample", scene.edge_supersample);
   if (const YAML::Node n = root["seed"]) {

@@ -51,6 +51,8 @@
 //     - rectangle: {min_px: [0, 0], max_px: [50, 480]}
 //       grey: 0
 //   jpeg_quality: 0                1..100 compresses each frame; 0 = off
+//   downscale_factor: 1            Scene::downscale_factor (odd): render finer, shrink by
+//                                  nearest neighbour (stair-stepped edges, aliasing); 1 = off
 //   supersample: 4                 Scene::supersample
 //   edge_supersample: 16           Scene::edge_supersample
 //   seed: 1                        frame i is rendered with seed + i (sensor noise)

@@ -87,7 +87,7 @@ TEST(SceneFile, SmallSceneParsesPosesBothWays) {
   EXPECT_NEAR(first.rpy_deg().x(), 180, 1e-9);
 }
 
-TEST(SceneFile, SharpeningIsReadAndChecked) {
+TEST(SceneFile, SharpeningAndDownscaleAreReadAndChecked) {
   const SceneSequence sequence = parse_scene_yaml(
       kSmallScene + "sharpening: {amount: 0.8, radius_px: 1.5}\n", "scene.yaml", ".");
   EXPECT_EQ(sequence.scene.sharpening.amount, 0.8);
@@ -96,7 +96,12 @@ TEST(SceneFile, SharpeningIsReadAndChecked) {
                 .scene.sharpening.radius_px,
             Sharpening().radius_px);
   EXPECT_NE(format_error(kSmallScene + "sharpening: {radius_px: 1}\n")
-                .find("scene.yaml:19: sharpening.amount: missing"),
+                .find("scene.yaml:18: sharpening.amount: missing"),
+            std::string::npos);
+  EXPECT_EQ(parse_scene_yaml(kSmallScene + "downscale_factor: 3\n", "scene.yaml", ".")
+                .scene.downscale_factor,
+            3);
+  EXPECT_NE(format_error(kSmallScene + "downscale_factor: 4\n").find("downscale_factor"),
             std::string::npos);
   EXPECT_NE(format_error(kSmallScene + "sharpening: {amount: -1}\n")
                 .find("sharpening amount must be in 0..10"),
