@@ -21,6 +21,10 @@ using sim_internal::Draw;
 constexpr double kImageEdgeMarginPx = 2.0;
 // Poses tried before the view is declared impossible.
 constexpr int kPlacementAttempts = 4000;
+// Views that are phone photos shrunk without a low-pass filter, as OpenCV's ChArUco tutorial
+// photos are (their edges step from paper to ink within one pixel, stair-stepped by 0.2 px RMS
+// along their length; bench/README.md, "charuco").
+constexpr double kShrunkFraction = 0.5;
 
 void require(bool ok, const std::string& message) {
   if (!ok) throw InvalidArgument("charuco views: " + message);
@@ -93,10 +97,10 @@ void apply_phone_conditions(Draw& draw, const CharucoViewSpec& spec, const Place
   light.gain = draw.uniform(0.75, 1.1);
   light.offset_grey = draw.uniform(-10, 15);
   light.gradient = Eigen::Vector2d(draw.uniform(-0.3, 0.3), draw.uniform(-0.3, 0.3));
-  light.contrast = draw.uniform(0.7, 0.95);
-  scene.blur.gaussian_sigma_px = draw.uniform(0.6, 1.4);
+  light.contrast = draw.uniform(0.6, 0.95);
+  scene.blur.gaussian_sigma_px = draw.uniform(0.6, 1.4);  // soft focus, unless shrunk
   scene.noise_sigma_grey = draw.uniform(1, 3);
-  sim_internal::draw_phone_processing(draw, {0.9, 0.3, 1.2, 70, 90}, scene);
+  sim_internal::draw_phone_processing(draw, {kShrunkFraction, 0.9, 0.3, 1.2, 70, 95}, scene);
   if (draw.chance(0.3)) {
     // Through a random marker, so the edge crosses the board.
     const MarkerTruth& m = placement.markers[static_cast<std::size_t>(

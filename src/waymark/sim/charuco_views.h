@@ -8,9 +8,10 @@
 // is [min_side_px, max_side_px] long as seen. Each view draws the marker side as a fraction of
 // the square from [min_marker_fraction, max_marker_fraction]. The camera is an ideal pinhole.
 //
-// Conditions::kPhone is what phone photos of a sheet on a desk carry: soft focus, sensor noise,
-// the phone's sharpening halos and JPEG, uneven light, paper greyer than white and ink lighter
-// than black, and on some views a soft shadow across part of the board.
+// Conditions::kPhone is what phone photos of a sheet on a desk carry: sharp but aliased edges
+// of a photo shrunk without a low-pass filter or soft focus, sensor noise, the phone's
+// sharpening halos and JPEG, uneven light, paper greyer than white and ink lighter than black,
+// and on some views a shadow edge across the board.
 
 #include <cstdint>
 #include <vector>
@@ -44,10 +45,12 @@ struct CharucoViewSpec {
   double max_tilt_deg = 50;
   enum class Conditions {
     kClean,  // ideal light, no blur, noise, sharpening or compression
-    // Gaussian blur 0.6..1.4 px, noise 1..3 grey levels, sharpening (amount 0.3..1.2, radius
-    // 0.8..1.6 px) on 90 % of views, JPEG 70..90, gain 0.75..1.1, offset -10..15, gradient up
-    // to 30 %, contrast 0.7..0.95, and on 30 % of views a straight shadow edge across the board
-    // keeping 55..85 % of the light.
+    // Half the views shrunk from a finer image by nearest neighbour (downscale_factor 3 or 5,
+    // blur 0..0.4 px: sharp single-step edges, stair-stepped and aliased, as OpenCV's tutorial
+    // photos are), the other half in soft focus (Gaussian blur 0.6..1.4 px); then noise 1..3
+    // grey levels, sharpening (amount 0.3..1.2, radius 0.8..1.6 px) on 90 % of views, JPEG
+    // 70..95, gain 0.75..1.1, offset -10..15, gradient up to 30 %, contrast 0.6..0.95, and on
+    // 30 % of views a straight shadow edge across the board keeping 55..85 % of the light.
     kPhone,
   };
   Conditions conditions = Conditions::kPhone;

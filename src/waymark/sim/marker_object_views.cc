@@ -454,7 +454,7 @@ MarkerObjectView random_marker_object_view(const MarkerObjectViewSpec& spec, std
   }
   if (spec.conditions == MarkerObjectViewSpec::Conditions::kVaried) {
     sim_internal::draw_varied_conditions(draw, spec.width_px, spec.height_px, scene);
-    sim_internal::draw_phone_processing(draw, {0.5, 0.3, 1.2, 70, 95}, scene);
+    sim_internal::draw_phone_processing(draw, {0.3, 0.5, 0.3, 1.2, 70, 95}, scene);
   }
 
   view.rendered = render(scene, draw.bits());
