@@ -2,6 +2,7 @@ add_executable(waymark_bench_markers
   main.cc
   buckets.cc
   frame_set.cc
+  charuco_photos.cc
   runner.cc
   scoring.cc
   report.cc

@@ -52,7 +52,13 @@ std::vector<BucketSpec> bucket_specs(Mode mode, std::uint64_t seed) {
   const Resolution other = full ? kHd : kVga;
   const auto add = [&](std::string name, const MarkerViewSpec& views, int count, bool empty = false,
                        int photo_frames = 0) {
-    specs.push_back({std::move(name), views, count, empty, photo_frames, 0});
+    BucketSpec spec;
+    spec.name = std::move(name);
+    spec.views = views;
+    spec.frames = count;
+    spec.empty = empty;
+    spec.photo_frames = photo_frames;
+    specs.push_back(std::move(spec));
   };
 
   if (mode == Mode::kSmoke) {
@@ -136,6 +142,36 @@ std::vector<BucketSpec> bucket_specs(Mode mode, std::uint64_t seed) {
       views.families = {"apriltag_36h11", "aruco_6x6_250"};
       add("empty", views, full ? 6 : 3, true, 16);
     }
+    // What phone photos of real targets show (issue 12): tags on boxes and cubes, small
+    // ChArUco markers, and OpenCV's own ChArUco photos. Last, so the buckets above keep their
+    // seeds.
+    const std::vector<Resolution> photo_resolutions =
+        full ? std::vector<Resolution>{kVga, kHd} : std::vector<Resolution>{kVga};
+    for (const Resolution& r : photo_resolutions) {
+      BucketSpec spec;
+      spec.name = "cubes";
+      spec.kind = BucketSpec::Kind::kObjects;
+      spec.objects.width_px = r.width_px;
+      spec.objects.height_px = r.height_px;
+      spec.objects.boxes_per_image = r.width_px > kVga.width_px ? 3 : 2;
+      spec.frames = frames;
+      specs.push_back(std::move(spec));
+    }
+    for (const Resolution& r : photo_resolutions) {
+      BucketSpec spec;
+      spec.name = "charuco";
+      spec.kind = BucketSpec::Kind::kCharuco;
+      spec.charuco.width_px = r.width_px;
+      spec.charuco.height_px = r.height_px;
+      // From the tutorial board's half-square markers to dense boards' narrow gaps.
+      spec.charuco.min_marker_fraction = 0.5;
+      spec.frames = frames;
+      specs.push_back(std::move(spec));
+    }
+    BucketSpec photos;
+    photos.name = "charuco_photos";
+    photos.kind = BucketSpec::Kind::kCharucoPhotos;
+    specs.push_back(std::move(photos));
   }
   for (std::size_t i = 0; i < specs.size(); ++i) {
     specs[i].seed = seed + 1000003ULL * (i + 1);

@@ -9,13 +9,20 @@
 #include <waymark/core/error.h>
 
 namespace waymark::bench {
-namespace {}  // namespace
+namespace {
 
-Bucket make_bucket(const BucketSpec& spec, const std::vector<NaturalPhoto>& photos) {
-  Bucket bucket;
-  bucket.name = spec.name;
-  bucket.resolution =
-      std::to_string(spec.views.width_px) + "x" + std::to_string(spec.views.height_px);
+TruthMarker truth_of(const MarkerTruth& m) {
+  return {std::string(m.family->name()), m.id, m.corners_px, m.side_px, m.tilt_deg,
+          m.occluded_border_fraction};
+}
+
+std::string resolution_of(int width_px, int height_px) {
+  return std::to_string(width_px) + "x" + std::to_string(height_px);
+}
+
+void add_marker_frames(const BucketSpec& spec, const std::vector<NaturalPhoto>& photos,
+                       Bucket& bucket) {
+  bucket.resolution = resolution_of(spec.views.width_px, spec.views.height_px);
   bucket.families = spec.views.families;
   MarkerViewSpec views = spec.views;
   for (const NaturalPhoto& photo : photos) views.background_photos.push_back(photo.gray);
@@ -29,10 +36,7 @@ Bucket make_bucket(const BucketSpec& spec, const std::vector<NaturalPhoto>& phot
     } else {
       const MarkerView view = random_marker_view(views, seed);
       frame.gray = view.rendered.gray;
-      for (const MarkerTruth& m : view.markers) {
-        frame.markers.push_back({std::string(m.family->name()), m.id, m.corners_px, m.side_px,
-                                 m.tilt_deg, m.occluded_border_fraction});
-      }
+      for (const MarkerTruth& m : view.markers) frame.markers.push_back(truth_of(m));
     }
     bucket.frames.push_back(std::move(frame));
   }
@@ -40,8 +44,73 @@ Bucket make_bucket(const BucketSpec& spec, const std::vector<NaturalPhoto>& phot
     const std::size_t count = std::min(photos.size(), static_cast<std::size_t>(spec.photo_frames));
     for (std::size_t i = 0; i < count; ++i) {
       bucket.frames.push_back(
-          {cover_crop(photos[i].gray, views.width_px, views.height_px), photos[i].name, {}});
+          {cover_crop(photos[i].gray, views.width_px, views.height_px), photos[i].name, {}, {}});
     }
+  }
+}
+
+void add_object_frames(const BucketSpec& spec, const std::vector<NaturalPhoto>& photos,
+                       Bucket& bucket) {
+  bucket.resolution = resolution_of(spec.objects.width_px, spec.objects.height_px);
+  bucket.families = spec.objects.families;
+  MarkerObjectViewSpec objects = spec.objects;
+  for (const NaturalPhoto& photo : photos) objects.background_photos.push_back(photo.gray);
+  for (int i = 0; i < spec.frames; ++i) {
+    const MarkerObjectView view =
+        random_marker_object_view(objects, spec.seed + static_cast<std::uint64_t>(i));
+    Frame frame{view.rendered.gray, "render #" + std::to_string(i), {}, {}};
+    for (const ObjectTag& tag : view.tags) frame.markers.push_back(truth_of(tag.marker));
+    bucket.frames.push_back(std::move(frame));
+  }
+}
+
+void add_charuco_frames(const BucketSpec& spec, const std::vector<NaturalPhoto>& photos,
+                        Bucket& bucket) {
+  bucket.resolution = resolution_of(spec.charuco.width_px, spec.charuco.height_px);
+  bucket.families = {spec.charuco.board.family};
+  CharucoViewSpec charuco = spec.charuco;
+  for (const NaturalPhoto& photo : photos) charuco.background_photos.push_back(photo.gray);
+  for (int i = 0; i < spec.frames; ++i) {
+    const CharucoView view =
+        random_charuco_view(charuco, spec.seed + static_cast<std::uint64_t>(i));
+    Frame frame{view.rendered.gray, "render #" + std::to_string(i), {}, {}};
+    for (const MarkerTruth& m : view.markers) frame.markers.push_back(truth_of(m));
+    bucket.frames.push_back(std::move(frame));
+  }
+}
+
+void add_photo_frames(Bucket& bucket) {
+  bucket.corner_truth = false;
+  for (const MarkerPhoto& photo : charuco_photos()) {
+    bucket.resolution = resolution_of(photo.gray.cols, photo.gray.rows);
+    if (std::find(bucket.families.begin(), bucket.families.end(), photo.family) ==
+        bucket.families.end()) {
+      bucket.families.push_back(photo.family);
+    }
+    Frame frame{photo.gray, photo.name, {}, {}};
+    for (int id : photo.ids) frame.printed.push_back({photo.family, id});
+    bucket.frames.push_back(std::move(frame));
+  }
+}
+
+}  // namespace
+
+Bucket make_bucket(const BucketSpec& spec, const std::vector<NaturalPhoto>& photos) {
+  Bucket bucket;
+  bucket.name = spec.name;
+  switch (spec.kind) {
+    case BucketSpec::Kind::kMarkers:
+      add_marker_frames(spec, photos, bucket);
+      break;
+    case BucketSpec::Kind::kObjects:
+      add_object_frames(spec, photos, bucket);
+      break;
+    case BucketSpec::Kind::kCharuco:
+      add_charuco_frames(spec, photos, bucket);
+      break;
+    case BucketSpec::Kind::kCharucoPhotos:
+      add_photo_frames(bucket);
+      break;
   }
   return bucket;
 }

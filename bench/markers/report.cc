@@ -20,7 +20,74 @@ std::string join(const std::vector<std::string>& names) {
   return out;
 }
 
+const Cell* find_cell(const std::vector<Cell>& cells, const std::string& method) {
+  for (const Cell& c : cells) {
+    if (c.method == method && c.supported) return &c;
+  }
+  return nullptr;
+}
+
+// The detection of `family` and `id` when the frame holds exactly one, else null.
+const Detection* only_detection(const FrameResult& frame, const Detection& like) {
+  const Detection* out = nullptr;
+  for (const Detection& d : frame.found) {
+    if (d.family != like.family || d.id != like.id) continue;
+    if (out) return nullptr;
+    out = &d;
+  }
+  return out;
+}
+
+void print_photo_markdown(std::ostream& out, const std::vector<Cell>& cells) {
+  const Cell& first = cells.front();
+  const Cell* reference = find_cell(cells, kPhotoReference);
+  out << "### " << first.bucket << ", " << first.resolution << " (" << join(first.families) << ", "
+      << first.frames.size() << " photos, no corner truth)\n\n"
+      << "| method | markers found (per photo) | false positives | corner distance to "
+      << kPhotoReference << ", median px (markers) | ms per frame |\n"
+      << "| --- | --- | --- | --- | --- |\n";
+  for (const Cell& cell : cells) {
+    if (!cell.supported) {
+      out << "| " << cell.method << " | n/a (cannot read " << join(cell.families) << ") | | | |\n";
+      continue;
+    }
+    const CellStats s = compute_stats(cell);
+    std::string per_photo;
+    for (const FrameResult& f : cell.frames) {
+      per_photo += (per_photo.empty() ? "" : ", ") + std::to_string(f.score.correct);
+    }
+    out << "| " << cell.method << " | " << s.correct << " of " << s.markers << " (" << per_photo
+        << ") | " << s.false_positives << " | ";
+    if (reference && reference != &cell) {
+      const std::vector<double> d = corner_distances(cell, *reference);
+      out << fixed(median(d), 3) << " (" << d.size() / 4 << ")";
+    } else {
+      out << "-";
+    }
+    out << " | " << fixed(s.ms_median, 2) << " |";
+    if (s.errors > 0) out << " " << s.errors << " calls threw: " << cell.first_error;
+    out << "\n";
+  }
+  out << "\n";
+}
+
 }  // namespace
+
+std::vector<double> corner_distances(const Cell& cell, const Cell& reference) {
+  std::vector<double> distances;
+  const std::size_t frames = std::min(cell.frames.size(), reference.frames.size());
+  for (std::size_t i = 0; i < frames; ++i) {
+    for (const Detection& d : cell.frames[i].found) {
+      const Detection* mine = only_detection(cell.frames[i], d);
+      const Detection* theirs = only_detection(reference.frames[i], d);
+      if (!mine || !theirs) continue;
+      for (int k = 0; k < 4; ++k) {
+        distances.push_back((mine->corners_px[k] - theirs->corners_px[k]).norm());
+      }
+    }
+  }
+  return distances;
+}
 
 CellStats compute_stats(const Cell& cell) {
   CellStats stats;
@@ -72,6 +139,10 @@ void print_markdown(std::ostream& out, const std::vector<Cell>& cells,
                     const std::string& ratio_method) {
   if (cells.empty()) return;
   const Cell& first = cells.front();
+  if (!first.corner_truth) {
+    print_photo_markdown(out, cells);
+    return;
+  }
   out << "### " << first.bucket << ", " << first.resolution << " (" << join(first.families) << ", "
       << first.frames.size() << " frames)\n\n"
       << "| method | detected | false positives | corner RMSE px | corner median px | "
@@ -138,6 +209,16 @@ nlohmann::json cells_to_json(const std::vector<Cell>& cells, const std::string& 
       j["corner_median_px"] = number(s.corner_median_px);
       j["mean_offset_px"] = {s.mean_offset_px.x(), s.mean_offset_px.y()};
       j["ms_median"] = number(s.ms_median);
+      j["corner_truth"] = cell.corner_truth;
+      if (!cell.corner_truth) {
+        const Cell* reference = find_cell(cells, kPhotoReference);
+        if (reference && reference != &cell) {
+          const std::vector<double> d = corner_distances(cell, *reference);
+          j["reference"] = kPhotoReference;
+          j["markers_compared"] = d.size() / 4;
+          j["corner_median_to_reference_px"] = number(median(d));
+        }
+      }
       nlohmann::json frames = nlohmann::json::array();
       for (const FrameResult& f : cell.frames) {
         frames.push_back({{"source", f.source},

@@ -38,8 +38,16 @@ inline const std::vector<std::string> kDefaultPeers = {"apriltag_d2", "opencv"};
 std::optional<std::pair<double, std::string>> speed_ratio(const std::vector<Cell>& cells,
                                                           const std::string& method);
 
+// The method that photo buckets (no corner truth) compare every method's corners with.
+inline const std::string kPhotoReference = "opencv";
+
+// A photo bucket's agreement of `cell` with `reference`: for every marker both found once in a
+// frame (same family and id), the distance between their corners, px.
+std::vector<double> corner_distances(const Cell& cell, const Cell& reference);
+
 // One markdown table for the cells of one bucket (as run_bucket returns them), then the speed
-// line of `ratio_method`.
+// line of `ratio_method`. A photo bucket's table counts the printed markers found and gives the
+// median corner distance to kPhotoReference instead of errors against a truth.
 void print_markdown(std::ostream& out, const std::vector<Cell>& cells,
                     const std::string& ratio_method);
 

@@ -54,6 +54,7 @@ std::vector<Cell> run_bucket(const std::vector<Method>& methods, const Bucket& b
     cell.bucket = bucket.name;
     cell.resolution = bucket.resolution;
     cell.families = bucket.families;
+    cell.corner_truth = bucket.corner_truth;
     for (const std::string& family : bucket.families) {
       if (method.reads(family)) cell.families_read.push_back(family);
     }
@@ -70,12 +71,17 @@ std::vector<Cell> run_bucket(const std::vector<Method>& methods, const Bucket& b
   for (const Frame& frame : bucket.frames) {
     for (std::size_t m = 0; m < methods.size(); ++m) {
       if (!detectors[m]) continue;
+      const std::vector<std::string>& read = cells[m].families_read;
+      const auto is_read = [&](const std::string& family) {
+        return std::find(read.begin(), read.end(), family) != read.end();
+      };
       std::vector<TruthMarker> truth;
       for (const TruthMarker& marker : frame.markers) {
-        const std::vector<std::string>& read = cells[m].families_read;
-        if (std::find(read.begin(), read.end(), marker.family) != read.end()) {
-          truth.push_back(marker);
-        }
+        if (is_read(marker.family)) truth.push_back(marker);
+      }
+      std::vector<PhotoMarker> printed;
+      for (const PhotoMarker& marker : frame.printed) {
+        if (is_read(marker.family)) printed.push_back(marker);
       }
       FrameResult result;
       result.source = frame.source;
@@ -89,7 +95,10 @@ std::vector<Cell> run_bucket(const std::vector<Method>& methods, const Bucket& b
       }
       result.detections = static_cast<int>(timed.detections.size());
       result.ms = timed.ms;
-      result.score = score_frame(timed.detections, truth, options.tolerance_px);
+      result.score = bucket.corner_truth
+                         ? score_frame(timed.detections, truth, options.tolerance_px)
+                         : score_printed_ids(timed.detections, printed);
+      result.found = std::move(timed.detections);
       cells[m].frames.push_back(std::move(result));
     }
   }

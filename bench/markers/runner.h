@@ -27,7 +27,8 @@ struct FrameResult {
   std::string source;  // Frame::source
   FrameScore score;
   int detections = 0;
-  double ms = 0;       // median time of the detector call
+  std::vector<Detection> found;  // what the method returned (photos compare methods on it)
+  double ms = 0;                 // median time of the detector call
   bool error = false;  // the call threw: scored as finding nothing, left out of the timing
 };
 
@@ -39,6 +40,7 @@ struct Cell {
   std::string resolution;
   std::vector<std::string> families;       // the bucket's
   std::vector<std::string> families_read;  // those the method read; scored on their markers only
+  bool corner_truth = true;                // false: a photo bucket scored by printed ids
   bool supported = false;
   std::vector<FrameResult> frames;
   // Calls that threw (counted as finding nothing) and the first message.

@@ -41,4 +41,26 @@ FrameScore score_frame(const std::vector<Detection>& detections,
   return score;
 }
 
+FrameScore score_printed_ids(const std::vector<Detection>& detections,
+                             const std::vector<PhotoMarker>& printed) {
+  FrameScore score;
+  score.markers = static_cast<int>(printed.size());
+  score.found.assign(printed.size(), false);
+  for (const Detection& d : detections) {
+    bool matched = false;
+    for (std::size_t i = 0; i < printed.size() && !matched; ++i) {
+      if (!score.found[i] && printed[i].family == d.family && printed[i].id == d.id) {
+        score.found[i] = true;
+        matched = true;
+      }
+    }
+    if (matched) {
+      ++score.correct;
+    } else {
+      ++score.false_positives;
+    }
+  }
+  return score;
+}
+
 }  // namespace waymark::bench

@@ -28,4 +28,10 @@ struct FrameScore {
 FrameScore score_frame(const std::vector<Detection>& detections,
                        const std::vector<TruthMarker>& truth, double tolerance_px);
 
+// A photo without corner truth: a detection of a printed marker (family and id) is correct the
+// first time, every other detection (an id not printed there, or one found twice) is a false
+// positive. `markers` is the number printed; corner errors stay empty.
+FrameScore score_printed_ids(const std::vector<Detection>& detections,
+                             const std::vector<PhotoMarker>& printed);
+
 }  // namespace waymark::bench
