@@ -45,8 +45,8 @@ struct CharucoViewSpec {
   double max_tilt_deg = 50;
   enum class Conditions {
     kClean,  // ideal light, no blur, noise, sharpening or compression
-    // Half the views shrunk from a finer image by nearest neighbour (downscale_factor 3 or 5,
-    // blur 0..0.4 px: sharp single-step edges, stair-stepped and aliased, as OpenCV's tutorial
+    // Half the views shrunk from a finer image by nearest neighbour (downscale_factor 5,
+    // blur 0..0.2 px: sharp single-step edges, stair-stepped and aliased, as OpenCV's tutorial
     // photos are), the other half in soft focus (Gaussian blur 0.6..1.4 px); then noise 1..3
     // grey levels, sharpening (amount 0.3..1.2, radius 0.8..1.6 px) on 90 % of views, JPEG
     // 70..95, gain 0.75..1.1, offset -10..15, gradient up to 30 %, contrast 0.6..0.95, and on

@@ -59,7 +59,7 @@ struct MarkerObjectViewSpec {
   enum class Conditions {
     kClean,  // ideal light, no blur, noise, sharpening or compression
     // MarkerViewSpec::Conditions::kVaried's light, blur and noise, then a phone's processing:
-    // on 30 % of views a shrink by nearest neighbour from 3 or 5 times the size (sharp,
+    // on 30 % of views a shrink by nearest neighbour from 5 times the size (sharp,
     // stair-stepped edges, Scene::downscale_factor), sharpening (amount 0.3..1.2, radius
     // 0.8..1.6 px) on half the views and JPEG at 70..95.
     kVaried,

@@ -46,8 +46,8 @@ void draw_varied_conditions(Draw& draw, int width_px, int height_px, Scene& scen
 
 void draw_phone_processing(Draw& draw, const PhoneProcessing& processing, Scene& scene) {
   if (draw.chance(processing.shrunk_chance)) {
-    scene.downscale_factor = draw.chance(0.5) ? 3 : 5;
-    scene.blur.gaussian_sigma_px = draw.uniform(0, 0.4);
+    scene.downscale_factor = 5;
+    scene.blur.gaussian_sigma_px = draw.uniform(0, 0.2);
     scene.blur.motion_length_px = 0;
   }
   if (draw.chance(processing.sharpen_chance)) {

@@ -39,8 +39,8 @@ class Draw {
 void draw_varied_conditions(Draw& draw, int width_px, int height_px, Scene& scene);
 
 // What a phone's image pipeline (and the one who shares the photo) adds: on `shrunk_chance` of
-// the views a resize by nearest neighbour from 3 or 5 times the size (Scene::downscale_factor;
-// the optics then blur 0..0.4 px and no motion, replacing what the scene had: a shrunk photo
+// the views a resize by nearest neighbour from 5 times the size (Scene::downscale_factor 5;
+// the optics then blur 0..0.2 px and no motion, replacing what the scene had: a shrunk photo
 // is sharp), unsharp-mask sharpening (amount min_amount..max_amount, radius 0.8..1.6 px) on
 // `sharpen_chance` of the views, and JPEG at a quality in min_quality..max_quality (1..100).
 struct PhoneProcessing {
