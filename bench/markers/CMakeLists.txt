@@ -3,7 +3,8 @@ add_executable(waymark_bench_markers
   buckets.cc
   frame_set.cc
   visp_data.cc
-  foreign_codes.cc
+  nearest_foreign_codes.cc
+  charuco_photos.cc
   runner.cc
   scoring.cc
   report.cc

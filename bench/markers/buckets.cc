@@ -5,7 +5,7 @@
 
 #include <waymark/markers/family.h>
 
-#include "foreign_codes.h"
+#include "nearest_foreign_codes.h"
 
 namespace waymark::bench {
 namespace {
@@ -53,7 +53,7 @@ const std::vector<std::string> kForeignFamilies = {"aruco_6x6_250", "aruco_6x6_1
 constexpr int kForeignCodesPerFamily = 8;
 
 // "aruco_6x6_250 ids 28, 46, 157, 232 (5 bits), 8, 12, 23, 38 (6 bits)".
-std::string describe(const std::string& family, const std::vector<ForeignCode>& codes) {
+std::string describe(const std::string& family, const std::vector<NearestForeignCode>& codes) {
   std::string out = family + " ids ";
   for (std::size_t i = 0; i < codes.size(); ++i) {
     out += (i > 0 ? ", " : "") + std::to_string(codes[i].id);
@@ -79,10 +79,10 @@ BucketSpec foreign_families_bucket(Resolution resolution, int markers_per_family
               std::to_string(kForeignCodesPerFamily) +
               " codes nearest to a turned apriltag_36h11 code (bits apart): ";
   for (const std::string& family : kForeignFamilies) {
-    const std::vector<ForeignCode> codes =
+    const std::vector<NearestForeignCode> codes =
         nearest_foreign_codes(marker_family(family), searched, kForeignCodesPerFamily);
     spec.views.families.push_back(family);
-    for (const ForeignCode& c : codes) spec.views.family_ids[family].push_back(c.id);
+    for (const NearestForeignCode& c : codes) spec.views.family_ids[family].push_back(c.id);
     spec.note += describe(family, codes) + (family == kForeignFamilies.back() ? "." : "; ");
   }
   spec.views.markers_per_image = markers_per_family * static_cast<int>(spec.views.families.size());
@@ -120,10 +120,11 @@ std::vector<BucketSpec> bucket_specs(Mode mode, std::uint64_t seed) {
     specs.push_back(std::move(spec));
   };
   // ViSP's images; `views` gives only their resolution.
-  const auto add_visp = [&](std::string name, FrameSource source, Resolution r, std::string note) {
+  const auto add_visp = [&](std::string name, BucketSpec::Kind kind, Resolution r,
+                            std::string note) {
     BucketSpec spec;
     spec.name = std::move(name);
-    spec.source = source;
+    spec.kind = kind;
     spec.views = base_views(r);
     spec.note = std::move(note);
     specs.push_back(std::move(spec));
@@ -136,7 +137,7 @@ std::vector<BucketSpec> bucket_specs(Mode mode, std::uint64_t seed) {
       " (libapriltag's own corners at quad_decimate 1, as apriltag_d1's corner error shows), so "
       "the corner columns measure agreement with AprilTag, not accuracy.";
   const auto add_visp_photo = [&]() {
-    add_visp("visp_photo", FrameSource::kVispPhoto, kVga,
+    add_visp("visp_photo", BucketSpec::Kind::kVispPhoto, kVga,
              "ViSP's photo AprilTag.pgm (visp-images-data) of twelve apriltag_36h11; truth: "
              "ViSP's ground_truth_detection.txt" +
                  apriltag_truth);
@@ -228,10 +229,10 @@ std::vector<BucketSpec> bucket_specs(Mode mode, std::uint64_t seed) {
     }
     // Outside data and real-photo backgrounds, after every other bucket so that their seeds
     // (bucket index) stay as they were.
-    add_visp("visp_render", FrameSource::kVispRenders, kVga,
+    add_visp("visp_render", BucketSpec::Kind::kVispRenders, kVga,
              visp_note + "truth: ViSP's corner files corners_*.txt" + apriltag_truth);
     if (full) {
-      add_visp("visp_render", FrameSource::kVispRenders, kFullHd,
+      add_visp("visp_render", BucketSpec::Kind::kVispRenders, kFullHd,
                visp_note +
                    "truth: ViSP's poses cMo_*.txt projected with the intrinsics of ViSP's "
                    "perfApriltagDetection (fx = fy = 2100 px, principal point 960, 540 from the "
@@ -258,6 +259,39 @@ std::vector<BucketSpec> bucket_specs(Mode mode, std::uint64_t seed) {
       }
     }
     specs.push_back(foreign_families_bucket(other, full ? 2 : 1, frames));
+    // What phone photos of real targets show (issue 12): tags on boxes and cubes, small
+    // ChArUco markers, and OpenCV's own ChArUco photos. Last, so the buckets above keep their
+    // seeds.
+    const std::vector<Resolution> photo_resolutions =
+        full ? std::vector<Resolution>{kVga, kHd} : std::vector<Resolution>{kVga};
+    for (const Resolution& r : photo_resolutions) {
+      BucketSpec spec;
+      spec.name = "cubes";
+      spec.kind = BucketSpec::Kind::kObjects;
+      spec.objects.width_px = r.width_px;
+      spec.objects.height_px = r.height_px;
+      spec.objects.boxes_per_image = r.width_px > kVga.width_px ? 3 : 2;
+      spec.frames = frames;
+      specs.push_back(std::move(spec));
+    }
+    for (const Resolution& r : photo_resolutions) {
+      BucketSpec spec;
+      spec.name = "charuco";
+      spec.kind = BucketSpec::Kind::kCharuco;
+      spec.charuco.width_px = r.width_px;
+      spec.charuco.height_px = r.height_px;
+      // From the tutorial board's half-square markers to dense boards' narrow gaps.
+      spec.charuco.min_marker_fraction = 0.5;
+      spec.frames = frames;
+      specs.push_back(std::move(spec));
+    }
+    BucketSpec photos;
+    photos.name = "charuco_photos";
+    photos.kind = BucketSpec::Kind::kCharucoPhotos;
+    photos.note =
+        "OpenCV's ChArUco and marker tutorial photos (opencv-doc), as shipped; no corner truth, so "
+        "scored by the ids printed there, and corners compared with opencv's.";
+    specs.push_back(std::move(photos));
   }
   for (std::size_t i = 0; i < specs.size(); ++i) {
     specs[i].seed = seed + 1000003ULL * (i + 1);

@@ -40,6 +40,13 @@ void Blur::validate() const {
   require(std::isfinite(motion_angle_deg), "blur motion_angle_deg must be finite");
 }
 
+void Sharpening::validate() const {
+  require(std::isfinite(amount) && amount >= 0 && amount <= 10,
+          "sharpening amount must be in 0..10 (0 = off)");
+  require(std::isfinite(radius_px) && radius_px > 0 && radius_px <= 20,
+          "sharpening radius_px must be in (0, 20] px");
+}
+
 Occluder Occluder::circle(const Eigen::Vector2d& centre_px, double radius_px, double grey) {
   require(radius_px > 0 && std::isfinite(radius_px), "occluder circle radius must be > 0");
   // Enough vertices that the polygon departs from the circle by < 0.01 px: the sagitta of a
@@ -130,6 +137,7 @@ void Scene::validate() const {
   blur.validate();
   require(std::isfinite(noise_sigma_grey) && noise_sigma_grey >= 0,
           "scene noise_sigma_grey must be >= 0");
+  sharpening.validate();
   for (std::size_t i = 0; i < shadows.size(); ++i) {
     try {
       shadows[i].validate();
@@ -146,6 +154,9 @@ void Scene::validate() const {
   }
   require(jpeg_quality >= 0 && jpeg_quality <= 100,
           "scene jpeg_quality must be 0 (off) or 1..100, got " + std::to_string(jpeg_quality));
+  require(downscale_factor >= 1 && downscale_factor <= 9 && downscale_factor % 2 == 1,
+          "scene downscale_factor must be 1 (off), 3, 5, 7 or 9, got " +
+              std::to_string(downscale_factor));
   require(supersample >= 1 && supersample <= 16,
           "scene supersample must be 1..16, got " + std::to_string(supersample));
   require(edge_supersample >= supersample && edge_supersample <= 64,

@@ -1,4 +1,4 @@
-#include "foreign_codes.h"
+#include "nearest_foreign_codes.h"
 
 #include <algorithm>
 #include <bit>
@@ -10,8 +10,8 @@
 
 namespace waymark::bench {
 
-std::vector<ForeignCode> nearest_foreign_codes(const MarkerFamily& foreign,
-                                               const MarkerFamily& searched, int count) {
+std::vector<NearestForeignCode> nearest_foreign_codes(const MarkerFamily& foreign,
+                                                      const MarkerFamily& searched, int count) {
   if (foreign.grid_cells() != searched.grid_cells() ||
       foreign.border_offset_cells() != searched.border_offset_cells() ||
       foreign.border_side_cells() != searched.border_side_cells() ||
@@ -25,7 +25,7 @@ std::vector<ForeignCode> nearest_foreign_codes(const MarkerFamily& foreign,
   for (const std::uint64_t code : searched.codes()) {
     for (int r = 0; r < 4; ++r) turned.push_back(searched.rotate(code, r));
   }
-  std::vector<ForeignCode> codes;
+  std::vector<NearestForeignCode> codes;
   for (int id = 0; id < foreign.code_count(); ++id) {
     const std::uint64_t code = foreign.code(id);
     const std::uint64_t read =
@@ -34,7 +34,7 @@ std::vector<ForeignCode> nearest_foreign_codes(const MarkerFamily& foreign,
     for (const std::uint64_t t : turned) bits = std::min(bits, std::popcount(read ^ t));
     codes.push_back({id, bits});
   }
-  const auto nearer = [](const ForeignCode& a, const ForeignCode& b) {
+  const auto nearer = [](const NearestForeignCode& a, const NearestForeignCode& b) {
     return a.bits != b.bits ? a.bits < b.bits : a.id < b.id;
   };
   const std::size_t kept = std::min(codes.size(), static_cast<std::size_t>(std::max(count, 0)));
