@@ -72,6 +72,7 @@ std::vector<Cell> run_bucket(const std::vector<Method>& methods, const Bucket& b
     cell.resolution = bucket.resolution;
     cell.note = bucket.note;
     cell.families = bucket.families;
+    cell.corner_truth = bucket.corner_truth;
     cell.bucket_frames = static_cast<int>(bucket.frames.size());
     for (const Frame& frame : bucket.frames) {
       const std::vector<std::string> read = families_read(methods[m], bucket, frame);
@@ -103,6 +104,11 @@ std::vector<Cell> run_bucket(const std::vector<Method>& methods, const Bucket& b
       for (const TruthMarker& marker : frame.markers) {
         (contains(detector->first, marker.family) ? truth : unsearched).push_back(marker);
       }
+      // A photo without corner truth: the printed markers of the families it searched.
+      std::vector<PhotoMarker> printed;
+      for (const PhotoMarker& marker : frame.printed) {
+        if (contains(detector->first, marker.family)) printed.push_back(marker);
+      }
       FrameResult result;
       result.frame = static_cast<int>(i);
       result.source = frame.source;
@@ -116,7 +122,10 @@ std::vector<Cell> run_bucket(const std::vector<Method>& methods, const Bucket& b
       }
       result.detections = static_cast<int>(timed.detections.size());
       result.ms = timed.ms;
-      result.score = score_frame(timed.detections, truth, unsearched, options.tolerance_px);
+      result.score = bucket.corner_truth
+                         ? score_frame(timed.detections, truth, unsearched, options.tolerance_px)
+                         : score_printed_ids(timed.detections, printed);
+      result.found = std::move(timed.detections);
       cells[m].frames.push_back(std::move(result));
     }
   }

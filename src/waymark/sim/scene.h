@@ -1,6 +1,7 @@
 #pragma once
 // What the synthetic renderer draws: planar targets seen by a camera, over a background, under
-// a lighting model, with blur, sensor noise, occluders and JPEG compression. Every field is in
+// a lighting model, with blur, sensor noise, sharpening, occluders and JPEG compression. Every
+// field is in
 // the conventions of DESIGN.md (pixel (0,0) is the centre of the top-left pixel; grey levels
 // 0 = black .. 255 = white; metres and the camera frame of OpenCV). A Scene is a plain value:
 // build one in code, or load one from a YAML scene file (sim/scene_file.h).
@@ -11,8 +12,12 @@
 //   3. shadows: the lit image multiplied by each shadow's factor inside its polygon
 //   4. occluders painted with their own grey (they are not lit)
 //   5. Gaussian blur, then linear motion blur
-//   6. Gaussian sensor noise, rounding and saturation to 0..255
-//   7. JPEG compression (optional)
+//   (steps 1-5 at downscale_factor times the camera's resolution, then resized down to it
+//   by nearest neighbour; off by default)
+//   6. Gaussian sensor noise
+//   7. sharpening (an unsharp mask, as a phone's image pipeline applies after the sensor),
+//      then rounding and saturation to 0..255
+//   8. JPEG compression (optional)
 
 #include <cstdint>
 #include <string>
@@ -75,6 +80,21 @@ struct Blur {
   void validate() const;
 };
 
+// The sharpening a phone's image pipeline applies to every photo after demosaicing and noise
+// reduction and before JPEG: an unsharp mask
+//   out = in + amount * (in - gaussian(in, radius_px)),
+// which leaves a light halo beside the light side of every edge and a dark one beside its dark
+// side (amount * step * (1 - w0) / 2 at the pixels next to a step on a pixel boundary, w0 the
+// kernel's centre weight: 0.3 * amount * step for radius 1 px), steepens blurred edges and
+// amplifies the sensor noise with them. The kernel is symmetric, so no edge moves. Off when
+// amount is 0 (the default).
+struct Sharpening {
+  double amount = 0.0;     // >= 0, <= 10; phones use about 0.3..1.5
+  double radius_px = 1.0;  // standard deviation of the Gaussian, px, in (0, 20]
+
+  void validate() const;
+};
+
 // A shape drawn over the rendered image in a flat grey (a hand, a cable, a sticker). Keypoints
 // inside it are reported not visible. The edge is anti-aliased.
 struct Occluder {
@@ -130,10 +150,23 @@ struct Scene {
   Blur blur;
   // Standard deviation of additive Gaussian sensor noise, grey levels. Default 0 (none).
   double noise_sigma_grey = 0.0;
+  Sharpening sharpening;
   std::vector<Shadow> shadows;
   std::vector<Occluder> occluders;
   // JPEG quality 1..100 applied to the final image; 0 = no compression (default).
   int jpeg_quality = 0;
+  // A photo shrunk by a phone or an editor without a low-pass filter (a nearest-neighbour
+  // resize): steps 1-5 are rendered at downscale_factor times the camera's resolution (blur,
+  // shadows, occluders and the hot spot scaled with it; a texture background is drawn at the
+  // camera's size and enlarged), and each output pixel is the fine pixel at its centre, the
+  // mean over a square of 1 / downscale_factor px. Edges come out as single steps between ink
+  // and paper with no grey between, placed to the nearest pixel, so they stair-step along their
+  // length by up to half a pixel, and fine patterns alias: what OpenCV's ChArUco tutorial
+  // photos show (a black square's edge there goes from 222 to 48 grey in one pixel). The factor
+  // is odd, so each fine pixel is centred on its output pixel and the ground truth is that of
+  // the camera as given.
+  // 1 = off (default), 3, 5, 7 or 9; cost ~ factor^2.
+  int downscale_factor = 1;
   // Each output pixel is the mean of the scene over the pixel's square: the box filter of an
   // ideal sensor pixel. Where a single target can be seen about a pixel (the usual case) that
   // mean is computed exactly, as the area of the pixel each print pixel covers. Elsewhere
