@@ -8,34 +8,20 @@
 
 #include <waymark/core/camera.h>
 #include <waymark/core/error.h>
+#include <waymark/sim/printed_square_test.h>
 
 namespace waymark {
 namespace {
 
-using Quad = std::array<Eigen::Vector2d, 4>;
+using test::grey_at;
+using test::Quad;
+using test::square_point;
 
 CharucoViewSpec clean_spec() {
   CharucoViewSpec spec;
   spec.conditions = CharucoViewSpec::Conditions::kClean;
   spec.background = MarkerViewSpec::BackgroundKind::kUniform;
   return spec;
-}
-
-// Where point (s, t) of a printed square (units of its side from its top-left corner) lies in
-// the image, through OpenCV's homography of its corners: independent of the generator's.
-Eigen::Vector2d square_point(const Quad& corners, double s, double t) {
-  const std::vector<cv::Point2f> unit = {{0, 0}, {1, 0}, {1, 1}, {0, 1}};
-  std::vector<cv::Point2f> image;
-  for (const Eigen::Vector2d& c : corners) image.emplace_back(c.x(), c.y());
-  std::vector<cv::Point2f> out;
-  cv::perspectiveTransform(std::vector<cv::Point2f>{cv::Point2f(s, t)}, out,
-                           cv::getPerspectiveTransform(unit, image));
-  return {out[0].x, out[0].y};
-}
-
-int grey_at(const cv::Mat& gray, const Eigen::Vector2d& p) {
-  return gray.at<std::uint8_t>(static_cast<int>(std::lround(p.y())),
-                               static_cast<int>(std::lround(p.x())));
 }
 
 TEST(CharucoViews, SameSeedGivesTheSameViewAndOtherSeedsDiffer) {

@@ -10,11 +10,13 @@
 #include <waymark/core/camera.h>
 #include <waymark/core/error.h>
 #include <waymark/markers/marker_geometry.h>
+#include <waymark/sim/printed_square_test.h>
 
 namespace waymark {
 namespace {
 
-using Quad = std::array<Eigen::Vector2d, 4>;
+using test::Quad;
+using test::square_point;
 
 MarkerViewSpec clean_spec() {
   MarkerViewSpec spec;
@@ -22,18 +24,6 @@ MarkerViewSpec clean_spec() {
   spec.height_px = 240;
   spec.background = MarkerViewSpec::BackgroundKind::kUniform;
   return spec;
-}
-
-// Where point (s, t) of the printed square (units of its side from the top-left corner) lies in
-// the image, through OpenCV's homography of the four corners: independent of the generator's.
-Eigen::Vector2d square_point(const Quad& corners, double s, double t) {
-  const std::vector<cv::Point2f> unit = {{0, 0}, {1, 0}, {1, 1}, {0, 1}};
-  std::vector<cv::Point2f> image;
-  for (const Eigen::Vector2d& c : corners) image.emplace_back(c.x(), c.y());
-  const cv::Mat h = cv::getPerspectiveTransform(unit, image);
-  std::vector<cv::Point2f> out;
-  cv::perspectiveTransform(std::vector<cv::Point2f>{cv::Point2f(s, t)}, out, h);
-  return {out[0].x, out[0].y};
 }
 
 // An image polygon on a mask `scale` times finer whose origin is image point `origin`.
