@@ -14,6 +14,7 @@ add_executable(waymark_cli
   print_command.cc
   render_command.cc)
 set_target_properties(waymark_cli PROPERTIES OUTPUT_NAME waymark)
+target_compile_definitions(waymark_cli PRIVATE WAYMARK_VERSION="${PROJECT_VERSION}")
 target_link_libraries(waymark_cli PRIVATE waymark::waymark CLI11::CLI11 nlohmann_json::nlohmann_json)
 waymark_set_compile_options(waymark_cli)
 install(TARGETS waymark_cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

@@ -39,7 +39,7 @@ void add_calibrate_command(CLI::App& app) {
       ->required();
   cmd->add_option("--model", args->model,
                   "distortion model: k1k2, k1k2p1p2k3 (default) or rational (k1..k6, p1, p2)");
-  cmd->add_option("--every", args->every, "use every N-th frame (thins out a video; default 1)");
+  add_every_option(*cmd, args->every);
   cmd->add_option("--ros", args->ros_file, "also write a ROS camera_info YAML file");
   cmd->add_option("--camera-name", args->camera_name, "camera_name in the ROS file");
   cmd->add_flag("--keep-outliers", args->keep_outliers,

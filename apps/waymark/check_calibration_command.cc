@@ -32,7 +32,7 @@ void add_check_calibration_command(CLI::App& app) {
   add_camera_option(*cmd, args->camera_file);
   add_checkerboard_target_option(*cmd, args->target);
   add_inputs_option(*cmd, args->inputs, /*live=*/false);
-  cmd->add_option("--every", args->every, "use every N-th frame (thins out a video; default 1)");
+  add_every_option(*cmd, args->every);
   cmd->callback([args] {
     const Checkerboard board = parse_checkerboard_spec(args->target);
     const Camera camera = load_camera(args->camera_file);

@@ -6,6 +6,7 @@
 
 #include <waymark/boards/checkerboard_centre.h>
 #include <waymark/boards/checkerboard_detector.h>
+#include <waymark/calib/view_detection.h>
 #include <waymark/core/error.h>
 #include <waymark/core/image_view.h>
 #include <waymark/io/overlay.h>
@@ -18,16 +19,6 @@
 
 namespace waymark::cli {
 namespace {
-
-void check_frame_size(const Camera& camera, const Frame& frame) {
-  if (camera.width_px() != frame.gray.cols || camera.height_px() != frame.gray.rows) {
-    throw InvalidArgument("the camera file is for " + std::to_string(camera.width_px()) + "x" +
-                          std::to_string(camera.height_px()) + " images but " + frame.source +
-                          " is " + std::to_string(frame.gray.cols) + "x" +
-                          std::to_string(frame.gray.rows) +
-                          "; use the calibration made at this resolution");
-  }
-}
 
 void write_annotation(const std::filesystem::path& dir, const Frame& frame,
                       const CheckerboardFrameReport& report, const std::optional<Camera>& camera,

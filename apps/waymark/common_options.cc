@@ -25,6 +25,37 @@ void add_inputs_option(CLI::App& cmd, std::vector<std::string>& inputs, bool liv
       ->required();
 }
 
+void add_every_option(CLI::App& cmd, int& every) {
+  cmd.add_option("--every", every, "use every N-th frame (thins out a video)")
+      ->check(at_least(1))
+      ->capture_default_str();
+}
+
+CLI::Validator at_least(int minimum) {
+  return CLI::Validator(
+      [minimum](std::string& text) -> std::string {
+        int value = 0;
+        if (!CLI::detail::lexical_cast(text, value) || value < minimum) {
+          return "must be at least " + std::to_string(minimum) + " (got " + text + ")";
+        }
+        return {};
+      },
+      ">=" + std::to_string(minimum));
+}
+
+CLI::Validator in_range(int minimum, int maximum) {
+  return CLI::Validator(
+      [minimum, maximum](std::string& text) -> std::string {
+        int value = 0;
+        if (!CLI::detail::lexical_cast(text, value) || value < minimum || value > maximum) {
+          return "must be " + std::to_string(minimum) + " to " + std::to_string(maximum) +
+                 " (got " + text + ")";
+        }
+        return {};
+      },
+      std::to_string(minimum) + "-" + std::to_string(maximum));
+}
+
 ProgressLine::~ProgressLine() { end(); }
 
 void ProgressLine::show(const DetectionProgress& progress) {

@@ -27,6 +27,13 @@ CLI::Option* add_checkerboard_target_option(CLI::App& cmd, std::string& target,
 void add_camera_option(CLI::App& cmd, std::string& camera_file);
 // `live` says whether camera:N makes sense for the command (not for calibration).
 void add_inputs_option(CLI::App& cmd, std::vector<std::string>& inputs, bool live);
+// --every N (use every N-th frame), shared by the commands that read many frames.
+void add_every_option(CLI::App& cmd, int& every);
+
+// A check that names the option the user typed: "--threads: must be at least 1 (got 0)".
+CLI::Validator at_least(int minimum);
+// The same with an upper bound: "--decimate: must be 1 to 8 (got 9)".
+CLI::Validator in_range(int minimum, int maximum);
 
 // One status line on stderr, rewritten in place as detection goes on; it is ended (a line
 // break) when the object goes away, so whatever is printed next, a report or an error

@@ -39,6 +39,9 @@ void add_detect_command(CLI::App& app) {
       "--family", args->families,
       "square-marker family to look for, repeatable: all are found in one pass (e.g. "
       "apriltag_36h11, aruco_6x6_250, apriltag_41h12, artag; `waymark print --help` lists them)");
+  // One family per --family, so that the inputs after it stay inputs:
+  // `--family apriltag_36h11 photos/*.jpg`.
+  family->allow_extra_args(false);
   cmd->footer(std::string("A marker's corners_px are the corners of its printed square.\n") +
               kMarkerSizeHelp);
   target->excludes(family);
@@ -46,8 +49,13 @@ void add_detect_command(CLI::App& app) {
   cmd->add_option("--decimate", args->decimation,
                   "markers: search on the image shrunk by this factor (1-8): faster, but "
                   "the smallest marker found grows with it; corners stay full-resolution")
+      ->check(in_range(1, 8))
+      ->capture_default_str()
       ->needs(family);
-  cmd->add_option("--threads", args->threads, "markers: threads for decoding (same result)")
+  cmd->add_option("--threads", args->threads,
+                  "markers: threads for decoding, 1-256 (the same result for every count)")
+      ->check(in_range(1, 256))
+      ->capture_default_str()
       ->needs(family);
   add_inputs_option(*cmd, args->inputs, /*live=*/true);
   cmd->add_flag("--csv", args->csv, "write CSV instead of JSON lines");

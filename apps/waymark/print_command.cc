@@ -130,7 +130,9 @@ void add_print_command(CLI::App& app) {
                    "Paper: fit (just big enough), a4 or letter (centred, 10 mm margins)")
       ->capture_default_str();
   print
-      ->add_option("--dpi", options->dpi, "PNG resolution in dots per inch (written into the file)")
+      ->add_option("--dpi", options->dpi,
+                   "PNG resolution in dots per inch, 10-4800 (written into the file)")
+      ->check(in_range(10, 4800))
       ->capture_default_str();
   print->footer(print_footer());
   print->callback([options] { run_print(*options); });

@@ -227,15 +227,86 @@ TEST_F(CliTest, CorruptImageFailsNamingTheFile) {
   EXPECT_NE(r.err.find("broken.jpg"), std::string::npos) << r.err;
 }
 
+// pose and check-calibration refuse a camera of another image size alike: the same message and
+// exit code, and check-calibration before detecting anything (no progress line).
 TEST_F(CliTest, CameraOfAnotherImageSizeIsRefused) {
   cv::Mat big;
   cv::resize(cv::imread((kOpenCvData / "left01.jpg").string()), big, cv::Size(1280, 960));
   const fs::path image = dir_ / "big.png";
   cv::imwrite(image.string(), big);
-  const CliRun r = run("pose --camera " + (kOpenCvData / "left_intrinsics.yml").string() +
-                       " --target checkerboard:9x6:25mm " + image.string());
-  EXPECT_NE(r.exit_code, 0);
-  EXPECT_NE(r.err.find("640x480"), std::string::npos) << r.err;
+  const std::string camera_and_target = "--camera " +
+                                        (kOpenCvData / "left_intrinsics.yml").string() +
+                                        " --target checkerboard:9x6:25mm " + image.string();
+  for (const char* verb : {"pose", "check-calibration"}) {
+    const CliRun r = run(std::string(verb) + " " + camera_and_target);
+    EXPECT_EQ(r.exit_code, 2) << verb;
+    EXPECT_EQ(r.err.rfind("error: the camera file is for 640x480 images but", 0), 0u)
+        << verb << ": " << r.err;
+    EXPECT_EQ(r.err.find("detecting:"), std::string::npos) << verb << ": " << r.err;
+  }
+}
+
+// `--family F a.png b.png`: each repeatable option takes one value, the rest stay inputs.
+TEST_F(CliTest, SeveralInputsAfterARepeatableOption) {
+  const std::string photos =
+      (kOpenCvData / "left01.jpg").string() + " " + (kOpenCvData / "left02.jpg").string();
+  for (const std::string& args :
+       {"detect --family apriltag_36h11 " + photos,
+        "detect --family apriltag_36h11 --family aruco_6x6_250 " + photos,
+        "detect " + (kOpenCvData / "left01.jpg").string() + " --family apriltag_36h11 " +
+            (kOpenCvData / "left02.jpg").string()}) {
+    const CliRun r = run(args);
+    ASSERT_EQ(r.exit_code, 0) << args << "\n" << r.err;
+    const auto lines = json_lines(r.out);
+    ASSERT_EQ(lines.size(), 2u) << args;
+    EXPECT_NE(lines[0]["source"].get<std::string>().find("left01.jpg"), std::string::npos);
+    EXPECT_NE(lines[1]["source"].get<std::string>().find("left02.jpg"), std::string::npos);
+  }
+}
+
+// Usage errors: "error: " first, the option as the user typed it, exit 2, nothing on stdout.
+TEST_F(CliTest, UsageErrorsNameWhatTheUserTyped) {
+  const std::string photo = (kOpenCvData / "left01.jpg").string();
+  const std::string camera = (kOpenCvData / "left_intrinsics.yml").string();
+  struct Case {
+    std::string args;
+    std::string message_part;
+  };
+  const std::vector<Case> cases = {
+      {"detect --family apriltag_36h11 --threads 0 " + photo, "--threads: must be 1 to 256"},
+      {"detect --family apriltag_36h11 --decimate 9 " + photo, "--decimate: must be 1 to 8"},
+      {"calibrate --target checkerboard:9x6:25mm --every 0 -o " + (dir_ / "c.yml").string() +
+           " " + photo,
+       "--every: must be at least 1"},
+      {"check-calibration --camera " + camera + " --target checkerboard:9x6:25mm --every -2 " +
+           photo,
+       "--every: must be at least 1"},
+      {"print --target marker:apriltag_36h11:0:50mm --dpi 5 -o " + (dir_ / "m.png").string(),
+       "--dpi: must be 10 to 4800"},
+      {"detect --target checkerboard:9x6:1e400mm " + photo, "out of range"},
+      {"detect --nosuchoption --family apriltag_36h11 " + photo, "--nosuchoption"},
+      {"pose --camera " + photo + " --target checkerboard:9x6:25mm " + photo, "not a text file"},
+      {"locate --help", "unknown command 'locate'; the commands are detect, pose, render"},
+      {"locate", "unknown command 'locate'"},
+  };
+  for (const Case& c : cases) {
+    const CliRun r = run(c.args);
+    EXPECT_NE(r.exit_code, 0) << c.args;
+    EXPECT_EQ(r.err.rfind("error: ", 0), 0u) << c.args << "\n" << r.err;
+    EXPECT_NE(r.err.find(c.message_part), std::string::npos) << c.args << "\n" << r.err;
+    for (const char ch : r.err) {
+      EXPECT_TRUE(ch == '\n' || static_cast<unsigned char>(ch) >= 0x20) << c.args << ": " << r.err;
+    }
+    EXPECT_TRUE(r.out.empty()) << c.args << "\n" << r.out;
+  }
+  EXPECT_FALSE(fs::exists(dir_ / "c.yml"));
+  EXPECT_FALSE(fs::exists(dir_ / "m.png"));
+}
+
+TEST_F(CliTest, VersionIsPrinted) {
+  const CliRun r = run("--version");
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(r.out.rfind("waymark 0.", 0), 0u) << r.out;
 }
 
 TEST_F(CliTest, PrintWritesAMarkerAtExactSize) {

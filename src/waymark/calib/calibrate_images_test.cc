@@ -143,8 +143,11 @@ TEST(CalibrateImages, CheckRefusesImagesOfAnotherSize) {
   std::vector<cv::Mat> images(rendered_views().begin(), rendered_views().begin() + 1);
   test::MatFrameSource source(images);
   const Camera other_size(500, 500, 319.5, 239.5, 640, 480);
-  EXPECT_THROW(check_calibration_images(source, other_size, Checkerboard({9, 6}, 0.03), {}, {}),
-               CalibrationError);
+  int frames_detected = 0;
+  EXPECT_THROW(check_calibration_images(source, other_size, Checkerboard({9, 6}, 0.03), {},
+                                        [&](const DetectionProgress&) { ++frames_detected; }),
+               InvalidArgument);
+  EXPECT_EQ(frames_detected, 0) << "the size is checked before the frame is detected";
 }
 
 }  // namespace

@@ -37,14 +37,7 @@ CalibrationCheck check_calibration_images(FrameSource& source, const Camera& cam
                                           const Checkerboard& board,
                                           const CheckerboardDetectorOptions& detector_options,
                                           const DetectionProgressCallback& progress) {
-  DetectedViews detected = detect_views(source, board, detector_options, progress);
-  if (detected.width_px != camera.width_px() || detected.height_px != camera.height_px()) {
-    throw CalibrationError("the images are " + std::to_string(detected.width_px) + "x" +
-                           std::to_string(detected.height_px) + " but the calibration is for " +
-                           std::to_string(camera.width_px()) + "x" +
-                           std::to_string(camera.height_px()) +
-                           ": check them with images from the camera mode it was made for");
-  }
+  DetectedViews detected = detect_views(source, board, detector_options, progress, &camera);
   CalibrationCheck check = check_calibration(camera, board, detected.views);
   check.frames_without_board = std::move(detected.frames_without_board);
   return check;

@@ -36,8 +36,8 @@ CalibrationCheck check_calibration(const Camera& camera, const Checkerboard& boa
                                    const std::vector<CalibrationView>& views);
 
 // Detects the board in every frame and checks `camera` on the views found. Throws
-// CalibrationError when the frames' size is not the camera's (a calibration holds for one
-// size) and what detect_views() throws.
+// InvalidArgument at the first frame whose size is not the camera's (a calibration holds for one
+// size), before detecting it, and what detect_views() throws.
 CalibrationCheck check_calibration_images(FrameSource& source, const Camera& camera,
                                           const Checkerboard& board,
                                           const CheckerboardDetectorOptions& detector_options,

@@ -6,17 +6,20 @@
 
 #include <waymark/calib/calibration_error.h>
 #include <waymark/calib/sharpness.h>
+#include <waymark/core/error.h>
 
 namespace waymark {
 
 DetectedViews detect_views(FrameSource& source, const Checkerboard& board,
                            const CheckerboardDetectorOptions& detector_options,
-                           const DetectionProgressCallback& progress) {
+                           const DetectionProgressCallback& progress,
+                           const Camera* camera_for_size) {
   const CheckerboardDetector detector(board.grid(), detector_options);
   DetectedViews out;
   std::string first_source;
   DetectionProgress status;
   while (std::optional<Frame> frame = source.next()) {
+    if (camera_for_size != nullptr) check_frame_size(*camera_for_size, *frame);
     if (status.frames_read == 0) {
       out.width_px = frame->gray.cols;
       out.height_px = frame->gray.rows;
@@ -57,6 +60,16 @@ DetectedViews detect_views(FrameSource& source, const Checkerboard& board,
                            "board of 10x7 squares) and that the whole board is in view");
   }
   return out;
+}
+
+void check_frame_size(const Camera& camera, const Frame& frame) {
+  if (camera.width_px() != frame.gray.cols || camera.height_px() != frame.gray.rows) {
+    throw InvalidArgument("the camera file is for " + std::to_string(camera.width_px()) + "x" +
+                          std::to_string(camera.height_px()) + " images but " + frame.source +
+                          " is " + std::to_string(frame.gray.cols) + "x" +
+                          std::to_string(frame.gray.rows) +
+                          "; use the calibration made at this resolution");
+  }
 }
 
 }  // namespace waymark

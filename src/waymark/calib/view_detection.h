@@ -32,9 +32,15 @@ struct DetectedViews {
 // Detects `board` in every frame of `source`. Throws CalibrationError when the source has no
 // frames, when a frame's size differs from the first frame's (naming both) and when no frame
 // shows the board (with what to check). Read errors of the source propagate (IoError).
-// `progress` may be empty.
+// `progress` may be empty. With `camera_for_size`, every frame must have that camera's image
+// size: InvalidArgument (naming the frame) as soon as one does not, before it is detected.
 DetectedViews detect_views(FrameSource& source, const Checkerboard& board,
                            const CheckerboardDetectorOptions& detector_options,
-                           const DetectionProgressCallback& progress);
+                           const DetectionProgressCallback& progress,
+                           const Camera* camera_for_size = nullptr);
+
+// Throws InvalidArgument unless the frame has the camera's image size: a calibration holds for
+// one camera mode. The message names the frame and both sizes.
+void check_frame_size(const Camera& camera, const Frame& frame);
 
 }  // namespace waymark

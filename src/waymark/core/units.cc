@@ -19,6 +19,7 @@ double parse_length_m(std::string_view text) {
   const char* begin = text.data();
   const char* end = text.data() + text.size();
   const auto [number_end, ec] = std::from_chars(begin, end, value);
+  if (ec == std::errc::result_out_of_range) throw fail("the number is out of range");
   if (ec != std::errc() || number_end == begin) throw fail("no number");
   const std::string_view unit(number_end, static_cast<std::size_t>(end - number_end));
   double metres_per_unit = 0;

@@ -34,6 +34,17 @@ TEST(Units, MessageNamesTheText) {
   }
 }
 
+TEST(Units, NumbersBeyondDoubleAreOutOfRangeNotMissing) {
+  for (const char* text : {"1e400mm", "1e-400mm"}) {
+    try {
+      parse_length_m(text);
+      FAIL() << text;
+    } catch (const InvalidArgument& e) {
+      EXPECT_NE(std::string(e.what()).find("out of range"), std::string::npos) << e.what();
+    }
+  }
+}
+
 TEST(Units, FormatRoundTrips) {
   for (double m : {0.028, 0.5, 1.5, 3.0}) EXPECT_DOUBLE_EQ(parse_length_m(format_length(m)), m);
 }

@@ -31,6 +31,21 @@ bool looks_like_opencv_file_storage(const std::filesystem::path& path) {
   return std::string(rest, static_cast<std::size_t>(in.gcount())) == "YAML:";
 }
 
+// Camera files are text; a photo or any other binary given by mistake would otherwise reach the
+// YAML parser, whose message quotes the offending raw byte. A NUL or a control character other
+// than tab, line feed and carriage return in the first 4 KiB says binary.
+bool looks_binary(const std::filesystem::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  char head[4096];
+  in.read(head, sizeof head);
+  for (std::streamsize i = 0; i < in.gcount(); ++i) {
+    const auto byte = static_cast<unsigned char>(head[i]);
+    if (byte < 0x20 && byte != '\t' && byte != '\n' && byte != '\r') return true;
+    if (byte == 0x7f) return true;
+  }
+  return false;
+}
+
 }  // namespace
 
 Camera load_camera(const std::filesystem::path& path) {
@@ -40,6 +55,11 @@ Camera load_camera(const std::filesystem::path& path) {
   }
   if (std::filesystem::is_directory(path, error)) {
     throw IoError(internal::camera_file_prefix(path) + "is a folder, not a camera file");
+  }
+  if (looks_binary(path)) {
+    throw FormatError(internal::camera_file_prefix(path) +
+                  "is not a text file (an image?); a camera file is OpenCV YAML/XML/JSON or ROS "
+                  "camera_info YAML");
   }
   return looks_like_opencv_file_storage(path) ? internal::load_camera_opencv(path)
                                               : internal::load_camera_ros(path);

@@ -225,6 +225,21 @@ TEST(LoadCamera, MissingFileIsIoError) {
   EXPECT_THROW(load_camera(folder.path()), IoError);
 }
 
+TEST(LoadCamera, BinaryFileIsNamedAsSuchWithoutItsBytes) {
+  TempFolder folder;
+  const auto path = folder / "photo.yml";
+  // A JPEG's first bytes: what a user gets by passing an image as --camera.
+  write_text(path, std::string("\xff\xd8\xff\xe0\x00\x10JFIF\x00\x01", 14));
+  try {
+    load_camera(path);
+    FAIL();
+  } catch (const FormatError& e) {
+    const std::string message = e.what();
+    EXPECT_NE(message.find("not a text file"), std::string::npos) << message;
+    for (const char c : message) EXPECT_GE(static_cast<unsigned char>(c), 0x20) << message;
+  }
+}
+
 TEST(LoadCamera, RosMissingKeyNamesFileAndKey) {
   TempFolder folder;
   const auto path = folder / "cam.yaml";
