@@ -98,19 +98,35 @@ class VideoSegment : public Segment {
   }
 
  private:
-  // The container's timestamp of the frame just read. Backends that do not report one give
-  // 0 (or garbage) for every frame; then the nominal frame rate stands in.
-  double timestamp_s() const {
+  // The container's timestamp of the frame just read, counted from the first frame. Some files
+  // stamp their first frame a frame period late (opencv-doc's Megamind.avi: 41.7 ms at 23.976
+  // fps), so the first frame's stamp is the origin. Backends that do not report a stamp give 0
+  // (or garbage), as FFmpeg does for the last frame of such files; then the frame goes as many
+  // nominal periods after the last one read as frames were grabbed since.
+  double timestamp_s() {
     const double ms = capture_.get(cv::CAP_PROP_POS_MSEC);
     const bool reported = std::isfinite(ms) && ms >= 0 && (ms > 0 || frame_number_ == 0);
-    if (reported) return ms / 1000.0;
-    return fps_ > 0 ? frame_number_ / fps_ : 0.0;
+    double time_s = 0;
+    if (frame_number_ == 0) {
+      first_stamp_s_ = reported ? ms / 1000.0 : 0.0;
+    } else if (reported && ms / 1000.0 - first_stamp_s_ > previous_time_s_) {
+      time_s = ms / 1000.0 - first_stamp_s_;
+    } else {
+      const int periods = frame_number_ - previous_frame_number_;
+      time_s = previous_time_s_ + (fps_ > 0 ? periods / fps_ : 0.0);
+    }
+    previous_time_s_ = time_s;
+    previous_frame_number_ = frame_number_;
+    return time_s;
   }
 
   cv::VideoCapture capture_;
   std::filesystem::path path_;
   double fps_ = 0;
   int frame_number_ = 0;
+  double first_stamp_s_ = 0;
+  double previous_time_s_ = 0;
+  int previous_frame_number_ = 0;
 };
 
 class CameraSegment : public Segment {

@@ -137,6 +137,19 @@ TEST(FrameSource, VideoFramesInOrderWithIncreasingTime) {
   }
 }
 
+// opencv-doc's Megamind.avi, 270 frames at a constant 23.976 fps: FFmpeg stamps its first frame
+// 41.7 ms and its last 0. Frame k is k / 23.976 s after the first, the last one included.
+TEST(FrameSource, VideoTimeCountsFromTheFirstFrame) {
+  const std::filesystem::path video = "/usr/share/doc/opencv-doc/examples/data/Megamind.avi";
+  ASSERT_TRUE(std::filesystem::exists(video)) << "opencv-doc is missing: run scripts/setup.sh";
+  const std::vector<Frame> frames = read_all(*open_frame_source({video.string()}));
+  ASSERT_EQ(frames.size(), 270u);
+  const double period_s = 1001.0 / 24000.0;  // 23.976 fps
+  for (std::size_t k = 0; k < frames.size(); ++k) {
+    EXPECT_NEAR(frames[k].time_s, k * period_s, 1e-3) << "frame " << k;
+  }
+}
+
 TEST(FrameSource, VideoWithEvery) {
   TempFolder folder;
   const auto video = folder / "clip.avi";
