@@ -66,7 +66,11 @@ void add_calibrate_command(CLI::App& app) {
     if (outputs.ros_file) std::cerr << ", " << outputs.ros_file->string();
     std::cerr << "\n";
     std::cout << calibration_json(calibration).dump(2) << "\n";
+    const auto unreadable = calibration.detected.unreadable_frames.size();
+    if (unreadable > 0) throw UnreadableFrames(static_cast<int>(unreadable));
   });
+  cmd->footer(std::string(kExitCodesHelp) +
+              "\nA calibration made with unreadable frames left out is written all the same.\n");
 }
 
 }  // namespace waymark::cli

@@ -45,7 +45,11 @@ void add_check_calibration_command(CLI::App& app) {
     progress.end();
     write_calibration_check_report(std::cerr, check);
     std::cout << calibration_check_json(check).dump(2) << "\n";
+    if (!check.unreadable_frames.empty()) {
+      throw UnreadableFrames(static_cast<int>(check.unreadable_frames.size()));
+    }
   });
+  cmd->footer(std::string(kExitCodesHelp) + "\n");
 }
 
 }  // namespace waymark::cli

@@ -35,6 +35,7 @@ nlohmann::json to_json(const CheckerboardFrameReport& report) {
       {"frame", report.frame},         {"source", report.source},
       {"time_s", report.time_s},       {"detected", report.detection.has_value()},
       {"detect_ms", report.detect_ms}, {"boards", nlohmann::json::array()}};
+  if (!report.error.empty()) record["error"] = report.error;
   if (!report.detection) return record;
   const CheckerboardDetection& d = *report.detection;
   nlohmann::json board = {{"target", report.target},
@@ -69,6 +70,7 @@ std::vector<std::string> csv_header(int corner_count, bool with_pose) {
     header.push_back("corner_" + std::to_string(i) + "_x_px");
     header.push_back("corner_" + std::to_string(i) + "_y_px");
   }
+  header.push_back("error");
   return header;
 }
 
@@ -80,6 +82,7 @@ std::vector<std::string> csv_row(const CheckerboardFrameReport& report, int corn
   const std::size_t width = csv_header(corner_count, with_pose).size();
   if (!report.detection) {
     row.resize(width);
+    row.back() = report.error;
     return row;
   }
   row.push_back(report.detection->orientation_ambiguous ? "true" : "false");
@@ -105,6 +108,7 @@ std::vector<std::string> csv_row(const CheckerboardFrameReport& report, int corn
     row.push_back(csv_number(c.x()));
     row.push_back(csv_number(c.y()));
   }
+  row.push_back("");  // error: a detection comes from a frame that was read
   return row;
 }
 

@@ -30,12 +30,13 @@ struct CheckerboardFrameReport {
   std::optional<CheckerboardDetection> detection;
   std::optional<Eigen::Vector2d> centre_px;  // from the diagonals
   std::optional<BoardPoseReport> pose;
+  std::string error;  // set when the frame could not be read (Frame::error); nothing else is
 };
 
 nlohmann::json to_json(const CheckerboardFrameReport& report);
 
-// CSV: the header for a board of `corner_count` corners (with or without pose columns) and a
-// row in that header's order; cells of an undetected frame are empty.
+// CSV: the header for a board of `corner_count` corners (with or without pose columns, the last
+// column `error`) and a row in that header's order; cells of an undetected frame are empty.
 std::vector<std::string> csv_header(int corner_count, bool with_pose);
 std::vector<std::string> csv_row(const CheckerboardFrameReport& report, int corner_count,
                                  bool with_pose);

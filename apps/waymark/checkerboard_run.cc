@@ -16,6 +16,7 @@
 
 #include "annotation.h"
 #include "checkerboard_record.h"
+#include "common_options.h"
 
 namespace waymark::cli {
 namespace {
@@ -53,13 +54,28 @@ void run_checkerboard(FrameSource& source, const Checkerboard& board,
   std::optional<CsvWriter> csv;
   if (options.csv) csv.emplace(out, csv_header(corner_count, with_pose));
 
+  const auto write_record = [&](const CheckerboardFrameReport& report) {
+    if (csv) {
+      csv->write_row(csv_row(report, corner_count, with_pose));
+    } else {
+      json.write(to_json(report));
+    }
+  };
+  int unreadable = 0;
   while (std::optional<Frame> frame = source.next()) {
-    if (options.camera) check_frame_size(*options.camera, *frame);
     CheckerboardFrameReport report;
     report.frame = frame->index;
     report.source = frame->source;
     report.time_s = frame->time_s;
     report.target = options.target_spec;
+    if (!frame->error.empty()) {
+      ++unreadable;
+      report.error = frame->error;
+      filter.reset();  // a gap in the frames, as a frame without the board is
+      write_record(report);
+      continue;
+    }
+    if (options.camera) check_frame_size(*options.camera, *frame);
 
     const auto start = std::chrono::steady_clock::now();
     report.detection = detector.detect(view_of(frame->gray));
@@ -96,16 +112,13 @@ void run_checkerboard(FrameSource& source, const Checkerboard& board,
       filter.reset();  // never carry a smoothed pose across a frame without the board
     }
 
-    if (csv) {
-      csv->write_row(csv_row(report, corner_count, with_pose));
-    } else {
-      json.write(to_json(report));
-    }
+    write_record(report);
     if (options.annotate_dir) {
       write_annotation(*options.annotate_dir, *frame, report, options.camera, 2 * board.square_m());
     }
     if (on_frame) on_frame(outcome);
   }
+  if (unreadable > 0) throw UnreadableFrames(unreadable);
 }
 
 }  // namespace waymark::cli

@@ -35,7 +35,8 @@ struct CheckerboardFrameOutcome {
 
 // Runs the loop over every frame of `source`, writing records to `out`. Throws waymark::Error
 // on bad input (a camera whose image size differs from the frames, an annotate path that is a
-// file). `on_frame`, when given, sees each frame's outcome.
+// file), and UnreadableFrames after the last frame when some frames could not be read (their
+// records say why). `on_frame`, when given, sees each frame's outcome (not of those frames).
 void run_checkerboard(FrameSource& source, const Checkerboard& board,
                       const CheckerboardRunOptions& options, std::ostream& out,
                       const std::function<void(const CheckerboardFrameOutcome&)>& on_frame = {});

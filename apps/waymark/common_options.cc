@@ -56,6 +56,11 @@ CLI::Validator in_range(int minimum, int maximum) {
       std::to_string(minimum) + "-" + std::to_string(maximum));
 }
 
+UnreadableFrames::UnreadableFrames(int count)
+    : Error(std::to_string(count) + (count == 1 ? " frame" : " frames") +
+            " could not be read (see \"error\" in the records or the report); every other "
+            "frame was processed") {}
+
 ProgressLine::~ProgressLine() { end(); }
 
 void ProgressLine::show(const DetectionProgress& progress) {

@@ -8,6 +8,7 @@
 #include <CLI/CLI.hpp>
 
 #include <waymark/calib/view_detection.h>
+#include <waymark/core/error.h>
 
 namespace waymark::cli {
 
@@ -20,6 +21,20 @@ inline constexpr const char* kMarkerSizeHelp =
     "every family. AprilTag 3 sizes apriltag_41h12, _52h13, _circle*, _custom48h12 by their\n"
     "smaller border square; give that as SIDE border=LENGTH: marker:apriltag_41h12:0:border=50mm\n"
     "prints the same 90mm square as marker:apriltag_41h12:0:90mm.";
+
+// Thrown once a run has done everything it could while some frames could not be read (a corrupt
+// or truncated image); their records or the report say which and why. main() exits with
+// kExitUnreadableFrames, so a script can tell a partial run from a whole one.
+class UnreadableFrames : public Error {
+ public:
+  explicit UnreadableFrames(int count);
+};
+inline constexpr int kExitUnreadableFrames = 3;
+
+// The exit codes, for the help of every command that reads frames.
+inline constexpr const char* kExitCodesHelp =
+    "Exit codes: 0 done; 1 failed; 2 bad usage; 3 done, but some frames could not be read\n"
+    "(a corrupt or truncated image: its record carries \"error\" and the run goes on).";
 
 // `required` false for commands that can look for other targets instead (detect --family).
 CLI::Option* add_checkerboard_target_option(CLI::App& cmd, std::string& target,

@@ -43,7 +43,7 @@ void add_detect_command(CLI::App& app) {
   // `--family apriltag_36h11 photos/*.jpg`.
   family->allow_extra_args(false);
   cmd->footer(std::string("A marker's corners_px are the corners of its printed square.\n") +
-              kMarkerSizeHelp);
+              kMarkerSizeHelp + "\n\n" + kExitCodesHelp + "\n");
   target->excludes(family);
   family->excludes(target);
   cmd->add_option("--decimate", args->decimation,

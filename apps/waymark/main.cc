@@ -7,10 +7,12 @@
 #include <string_view>
 
 #include <CLI/CLI.hpp>
+#include <opencv2/core/utils/logger.hpp>
 
 #include <waymark/core/error.h>
 
 #include "commands.h"
+#include "common_options.h"
 
 namespace {
 
@@ -60,6 +62,9 @@ bool names_unknown_verb(const CLI::App& app, int argc, char** argv, std::string*
 }  // namespace
 
 int main(int argc, char** argv) {
+  // OpenCV's own log lines ("[ WARN:0@0.005] ... can't open camera by index") repeat what
+  // waymark's messages say in the user's terms; keep them off the terminal.
+  cv::utils::logging::setLogLevel(cv::utils::logging::LOG_LEVEL_SILENT);
   CLI::App app{"waymark: camera + printed targets -> 6-DOF pose"};
   app.require_subcommand(1);
   app.set_version_flag("--version", std::string("waymark ") + WAYMARK_VERSION);
@@ -78,6 +83,9 @@ int main(int argc, char** argv) {
   } catch (const CLI::ParseError& e) {
     app.exit(e);
     return kExitUsage;
+  } catch (const waymark::cli::UnreadableFrames& e) {
+    std::cerr << "error: " << e.what() << "\n";
+    return waymark::cli::kExitUnreadableFrames;
   } catch (const waymark::InvalidArgument& e) {
     std::cerr << "error: " << e.what() << "\n";
     return kExitUsage;

@@ -23,9 +23,11 @@ nlohmann::json to_json(const MarkerFrameReport& report) {
                        {"hamming", m.hamming},
                        {"margin", m.margin}});
   }
-  return {{"frame", report.frame},         {"source", report.source},
-          {"time_s", report.time_s},       {"detected", !report.markers.empty()},
-          {"detect_ms", report.detect_ms}, {"markers", std::move(markers)}};
+  nlohmann::json record = {{"frame", report.frame},         {"source", report.source},
+                           {"time_s", report.time_s},       {"detected", !report.markers.empty()},
+                           {"detect_ms", report.detect_ms}, {"markers", std::move(markers)}};
+  if (!report.error.empty()) record["error"] = report.error;
+  return record;
 }
 
 std::vector<std::string> marker_csv_header() {
@@ -35,6 +37,7 @@ std::vector<std::string> marker_csv_header() {
     header.push_back(std::string(corner) + "_x_px");
     header.push_back(std::string(corner) + "_y_px");
   }
+  header.push_back("error");
   return header;
 }
 
@@ -46,6 +49,7 @@ std::vector<std::vector<std::string>> marker_csv_rows(const MarkerFrameReport& r
   if (report.markers.empty()) {
     rows.push_back(frame_cells);
     rows.back().resize(marker_csv_header().size());
+    rows.back().back() = report.error;
     return rows;
   }
   for (const MarkerDetection& m : report.markers) {
@@ -58,6 +62,7 @@ std::vector<std::vector<std::string>> marker_csv_rows(const MarkerFrameReport& r
       row.push_back(csv_number(c.x()));
       row.push_back(csv_number(c.y()));
     }
+    row.push_back("");  // error: markers come from a frame that was read
     rows.push_back(std::move(row));
   }
   return rows;

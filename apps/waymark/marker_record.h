@@ -18,6 +18,7 @@ struct MarkerFrameReport {
   double time_s = 0;
   double detect_ms = 0;
   std::vector<MarkerDetection> markers;
+  std::string error;  // set when the frame could not be read (Frame::error)
 };
 
 nlohmann::json to_json(const MarkerFrameReport& report);

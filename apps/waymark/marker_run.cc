@@ -11,6 +11,7 @@
 #include <waymark/io/result_writer.h>
 
 #include "annotation.h"
+#include "common_options.h"
 #include "marker_record.h"
 
 namespace waymark::cli {
@@ -32,6 +33,15 @@ void write_annotation(const std::filesystem::path& dir, const Frame& frame,
   write_annotated_frame(dir, frame, canvas);
 }
 
+void write_record(const MarkerFrameReport& report, JsonLinesWriter& json,
+                  std::optional<CsvWriter>& csv) {
+  if (csv) {
+    for (const auto& row : marker_csv_rows(report)) csv->write_row(row);
+  } else {
+    json.write(to_json(report));
+  }
+}
+
 }  // namespace
 
 void run_markers(FrameSource& source, const MarkerRunOptions& options, std::ostream& out) {
@@ -41,22 +51,26 @@ void run_markers(FrameSource& source, const MarkerRunOptions& options, std::ostr
   std::optional<CsvWriter> csv;
   if (options.csv) csv.emplace(out, marker_csv_header());
 
+  int unreadable = 0;
   while (std::optional<Frame> frame = source.next()) {
     MarkerFrameReport report;
     report.frame = frame->index;
     report.source = frame->source;
     report.time_s = frame->time_s;
+    report.error = frame->error;
+    if (!frame->error.empty()) {
+      ++unreadable;
+      write_record(report, json, csv);
+      continue;
+    }
     const auto start = std::chrono::steady_clock::now();
     report.markers = detector.detect(view_of(frame->gray));
     report.detect_ms =
         std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
-    if (csv) {
-      for (const auto& row : marker_csv_rows(report)) csv->write_row(row);
-    } else {
-      json.write(to_json(report));
-    }
+    write_record(report, json, csv);
     if (options.annotate_dir) write_annotation(*options.annotate_dir, *frame, report);
   }
+  if (unreadable > 0) throw UnreadableFrames(unreadable);
 }
 
 }  // namespace waymark::cli

@@ -17,7 +17,9 @@ struct MarkerRunOptions {
   std::optional<std::filesystem::path> annotate_dir;  // annotated frames go here
 };
 
-// Throws waymark::Error on bad input (an unknown family, an annotate path that is a file).
+// Throws waymark::Error on bad input (an unknown family, an annotate path that is a file), and
+// UnreadableFrames after the last frame when some frames could not be read (their records say
+// why).
 void run_markers(FrameSource& source, const MarkerRunOptions& options, std::ostream& out);
 
 }  // namespace waymark::cli

@@ -47,6 +47,7 @@ void add_pose_command(CLI::App& app) {
     const std::unique_ptr<FrameSource> source = open_frame_source(args->inputs, {});
     run_checkerboard(*source, board, options, std::cout);
   });
+  cmd->footer(std::string(kExitCodesHelp) + "\n");
 }
 
 }  // namespace waymark::cli

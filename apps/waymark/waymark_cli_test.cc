@@ -7,6 +7,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <map>
 #include <sstream>
 #include <string>
@@ -219,12 +220,53 @@ TEST_F(CliTest, DetectFindsMarkersOfSeveralFamiliesInOnePass) {
             0u);
 }
 
-TEST_F(CliTest, CorruptImageFailsNamingTheFile) {
-  const fs::path corrupt = dir_ / "broken.jpg";
-  std::ofstream(corrupt) << "this is not a jpeg";
-  const CliRun r = run("detect --target checkerboard:9x6:25mm " + corrupt.string());
-  EXPECT_NE(r.exit_code, 0);
-  EXPECT_NE(r.err.find("broken.jpg"), std::string::npos) << r.err;
+// A frame that cannot be read, whether it is the only input or one file of a folder, gets a
+// record with "error" in its place; the run goes on and exits 3. libjpeg's own words reach the
+// record, not the terminal.
+TEST_F(CliTest, UnreadableFramesAreRecordedAndTheRunGoesOn) {
+  const fs::path folder = dir_ / "frames";
+  fs::create_directories(folder);
+  std::ifstream in(kOpenCvData / "left01.jpg", std::ios::binary);
+  const std::string jpeg((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  std::ofstream(folder / "a_whole.jpg", std::ios::binary) << jpeg;
+  std::ofstream(folder / "b_cut.jpg", std::ios::binary) << jpeg.substr(0, 2048);
+  std::ofstream(folder / "c_text.jpg") << "this is not a jpeg";
+  std::ofstream(folder / "d_whole.jpg", std::ios::binary) << jpeg;
+
+  for (const std::string& what :
+       {std::string("--target checkerboard:9x6:25mm"), std::string("--family apriltag_36h11")}) {
+    const CliRun r = run("detect " + what + " " + folder.string());
+    EXPECT_EQ(r.exit_code, 3) << what << "\n" << r.err;
+    const auto lines = json_lines(r.out);
+    ASSERT_EQ(lines.size(), 4u) << what;
+    EXPECT_FALSE(lines[0].contains("error")) << lines[0];
+    EXPECT_NE(lines[1]["error"].get<std::string>().find("Premature end of JPEG file"),
+              std::string::npos)
+        << lines[1];
+    EXPECT_NE(lines[2]["error"].get<std::string>().find("c_text.jpg"), std::string::npos)
+        << lines[2];
+    EXPECT_FALSE(lines[3].contains("error")) << lines[3];
+    EXPECT_FALSE(lines[1]["detected"].get<bool>());
+    EXPECT_EQ(r.err.find("Premature end"), std::string::npos) << r.err;
+    EXPECT_NE(r.err.find("error: 2 frames could not be read"), std::string::npos) << r.err;
+  }
+  // The checkerboard is found in the whole frames on either side of the broken ones.
+  const CliRun board = run("detect --target checkerboard:9x6:25mm " + folder.string());
+  const auto lines = json_lines(board.out);
+  EXPECT_TRUE(lines.at(0)["detected"].get<bool>());
+  EXPECT_TRUE(lines.at(3)["detected"].get<bool>());
+
+  // One broken file alone: the same record, the same exit code.
+  const CliRun alone = run("detect --target checkerboard:9x6:25mm " + (folder / "b_cut.jpg").string());
+  EXPECT_EQ(alone.exit_code, 3) << alone.err;
+  ASSERT_EQ(json_lines(alone.out).size(), 1u);
+  EXPECT_TRUE(json_lines(alone.out)[0].contains("error"));
+
+  // CSV keeps one row per frame, the message in the last column.
+  const CliRun csv = run("detect --csv --family apriltag_36h11 " + folder.string());
+  EXPECT_EQ(csv.exit_code, 3);
+  EXPECT_EQ(std::count(csv.out.begin(), csv.out.end(), '\n'), 1 + 4) << csv.out;
+  EXPECT_NE(csv.out.find(",error\n"), std::string::npos) << csv.out;
 }
 
 // pose and check-calibration refuse a camera of another image size alike: the same message and
@@ -387,6 +429,23 @@ TEST_F(CliTest, CalibrateWritesAFileAndAFailedRunKeepsIt) {
   std::ifstream before_in(camera);
   std::stringstream before;
   before << before_in.rdbuf();
+
+  // A truncated photo among them is left out and named; the calibration is written, exit 3.
+  std::ifstream in(kOpenCvData / "left10.jpg", std::ios::binary);
+  const std::string jpeg((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const fs::path cut = dir_ / "left10_cut.jpg";
+  std::ofstream(cut, std::ios::binary) << jpeg.substr(0, 2048);
+  const fs::path partial_camera = dir_ / "partial.yml";
+  const CliRun partial = run("calibrate --target checkerboard:9x6:25mm -o " +
+                             partial_camera.string() + photos + " " + cut.string());
+  EXPECT_EQ(partial.exit_code, 3) << partial.err;
+  EXPECT_TRUE(fs::exists(partial_camera));
+  EXPECT_NE(partial.err.find("could not read 1 frames:"), std::string::npos) << partial.err;
+  const auto partial_summary = nlohmann::json::parse(partial.out);
+  ASSERT_EQ(partial_summary["unreadable_frames"].size(), 1u);
+  EXPECT_NE(partial_summary["unreadable_frames"][0].get<std::string>().find("left10_cut.jpg"),
+            std::string::npos);
+  EXPECT_EQ(partial_summary["frames_read"], 14);
 
   const CliRun failed = run("calibrate --target checkerboard:9x6:25mm -o " + camera.string() + " " +
                             (kOpenCvData / "baboon.jpg").string());

@@ -5,6 +5,7 @@
 #include <string>
 
 #include <waymark/calib/advice.h>
+#include <waymark/calib/view_detection.h>
 
 namespace waymark {
 namespace {
@@ -65,12 +66,14 @@ nlohmann::json calibration_json(const ImageCalibration& calibration) {
         {"cy_px", s.cy_px},
         {"distortion", distortion_json(s.distortion)}}},
       {"rms_px", fit.rms_px},
-      {"frames_read", detected.views.size() + detected.frames_without_board.size()},
+      {"frames_read", detected.views.size() + detected.frames_without_board.size() +
+                          detected.unreadable_frames.size()},
       {"views_found", detected.views.size()},
       {"views_used", fit.views.size()},
       {"views", views},
       {"rejected_views", rejected},
       {"frames_without_board", detected.frames_without_board},
+      {"unreadable_frames", detected.unreadable_frames},
       {"coverage",
        {{"cols", coverage.cols()},
         {"rows", coverage.rows()},
@@ -92,7 +95,9 @@ void write_calibration_report(std::ostream& out, const ImageCalibration& calibra
   out << "calibration of a " << camera.width_px() << "x" << camera.height_px() << " camera, model "
       << to_string(fit.model) << ", from " << fit.views.size() << " views ("
       << detected.views.size() << " with a board of "
-      << detected.views.size() + detected.frames_without_board.size() << " frames)\n";
+      << detected.views.size() + detected.frames_without_board.size() +
+             detected.unreadable_frames.size()
+      << " frames)\n";
   parameter_line(out, "fx", camera.fx_px(), s.fx_px, " px");
   parameter_line(out, "fy", camera.fy_px(), s.fy_px, " px");
   parameter_line(out, "cx", camera.cx_px(), s.cx_px, " px");
@@ -121,6 +126,7 @@ void write_calibration_report(std::ostream& out, const ImageCalibration& calibra
     for (const std::string& source : detected.frames_without_board) out << " " << source;
     out << "\n";
   }
+  write_unreadable_frames(out, detected.unreadable_frames);
   out << "coverage: " << calibration.coverage.summary() << "\n";
   for (const std::string& line : calibration.coverage.text_map()) out << "  " << line << "\n";
   out << "advice:\n";

@@ -40,6 +40,7 @@ CalibrationCheck check_calibration_images(FrameSource& source, const Camera& cam
   DetectedViews detected = detect_views(source, board, detector_options, progress, &camera);
   CalibrationCheck check = check_calibration(camera, board, detected.views);
   check.frames_without_board = std::move(detected.frames_without_board);
+  check.unreadable_frames = std::move(detected.unreadable_frames);
   return check;
 }
 

@@ -26,6 +26,7 @@ struct ViewCheck {
 struct CalibrationCheck {
   std::vector<ViewCheck> views;                   // one per view with a board
   std::vector<std::string> frames_without_board;  // when checked from frames
+  std::vector<std::string> unreadable_frames;     // why each frame that could not be read failed
   double rms_px = 0;                              // RMS over every corner of every view
   double max_view_rms_px = 0;
 };

@@ -4,6 +4,7 @@
 #include <string>
 
 #include <waymark/calib/advice.h>
+#include <waymark/calib/view_detection.h>
 
 namespace waymark {
 namespace {
@@ -28,7 +29,8 @@ nlohmann::json calibration_check_json(const CalibrationCheck& check) {
           {"max_view_rms_px", check.max_view_rms_px},
           {"views_checked", check.views.size()},
           {"views", views},
-          {"frames_without_board", check.frames_without_board}};
+          {"frames_without_board", check.frames_without_board},
+          {"unreadable_frames", check.unreadable_frames}};
 }
 
 void write_calibration_check_report(std::ostream& out, const CalibrationCheck& check) {
@@ -46,6 +48,7 @@ void write_calibration_check_report(std::ostream& out, const CalibrationCheck& c
     for (const std::string& source : check.frames_without_board) out << " " << source;
     out << "\n";
   }
+  write_unreadable_frames(out, check.unreadable_frames);
 }
 
 }  // namespace waymark

@@ -19,8 +19,16 @@ DetectedViews detect_views(FrameSource& source, const Checkerboard& board,
   std::string first_source;
   DetectionProgress status;
   while (std::optional<Frame> frame = source.next()) {
+    if (!frame->error.empty()) {
+      out.unreadable_frames.push_back(frame->error);
+      ++status.frames_read;
+      status.source = frame->source;
+      status.board_found = false;
+      if (progress) progress(status);
+      continue;
+    }
     if (camera_for_size != nullptr) check_frame_size(*camera_for_size, *frame);
-    if (status.frames_read == 0) {
+    if (out.views.empty() && out.frames_without_board.empty()) {
       out.width_px = frame->gray.cols;
       out.height_px = frame->gray.rows;
       first_source = frame->source;
@@ -48,7 +56,10 @@ DetectedViews detect_views(FrameSource& source, const Checkerboard& board,
     }
     if (progress) progress(status);
   }
-  if (status.frames_read == 0) {
+  if (status.frames_read == static_cast<int>(out.unreadable_frames.size())) {
+    if (!out.unreadable_frames.empty()) {
+      throw CalibrationError("no frame could be read: " + out.unreadable_frames.front());
+    }
     throw CalibrationError(
         "the inputs hold no frames: give image files, a folder of images or "
         "a video");
@@ -60,6 +71,12 @@ DetectedViews detect_views(FrameSource& source, const Checkerboard& board,
                            "board of 10x7 squares) and that the whole board is in view");
   }
   return out;
+}
+
+void write_unreadable_frames(std::ostream& out, const std::vector<std::string>& messages) {
+  if (messages.empty()) return;
+  out << "could not read " << messages.size() << " frames:\n";
+  for (const std::string& message : messages) out << "  " << message << "\n";
 }
 
 void check_frame_size(const Camera& camera, const Frame& frame) {

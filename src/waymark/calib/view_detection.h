@@ -3,6 +3,7 @@
 // the first stage of both calibrating and checking a calibration.
 
 #include <functional>
+#include <ostream>
 #include <string>
 #include <vector>
 
@@ -25,19 +26,24 @@ using DetectionProgressCallback = std::function<void(const DetectionProgress&)>;
 struct DetectedViews {
   std::vector<CalibrationView> views;             // with blur_px measured
   std::vector<std::string> frames_without_board;  // sources of the frames with no board
+  std::vector<std::string> unreadable_frames;     // why each frame that could not be read failed
   int width_px = 0;                               // the frames' common size
   int height_px = 0;
 };
 
 // Detects `board` in every frame of `source`. Throws CalibrationError when the source has no
 // frames, when a frame's size differs from the first frame's (naming both) and when no frame
-// shows the board (with what to check). Read errors of the source propagate (IoError).
+// shows the board (with what to check). A frame that cannot be decoded whole is counted as read
+// and listed in unreadable_frames; other read errors of the source propagate (IoError).
 // `progress` may be empty. With `camera_for_size`, every frame must have that camera's image
 // size: InvalidArgument (naming the frame) as soon as one does not, before it is detected.
 DetectedViews detect_views(FrameSource& source, const Checkerboard& board,
                            const CheckerboardDetectorOptions& detector_options,
                            const DetectionProgressCallback& progress,
                            const Camera* camera_for_size = nullptr);
+
+// The report's lines for frames that could not be read, one message each; nothing for none.
+void write_unreadable_frames(std::ostream& out, const std::vector<std::string>& messages);
 
 // Throws InvalidArgument unless the frame has the camera's image size: a calibration holds for
 // one camera mode. The message names the frame and both sizes.

@@ -3,6 +3,7 @@
 #include <chrono>
 #include <cmath>
 #include <string>
+#include <string_view>
 #include <utility>
 #include <vector>
 
@@ -12,9 +13,29 @@
 #include <opencv2/videoio/registry.hpp>
 
 #include <waymark/core/error.h>
+#include <waymark/io/internal/decoder_messages.h>
 
 namespace waymark::internal {
 namespace {
+
+// Whether a decoder's messages say that the picture is not whole. libjpeg warns when data ends
+// early or cannot be decoded ("Premature end of JPEG file", "Corrupt JPEG data: premature end
+// of data segment") and fills the rest with grey; "extraneous bytes before marker" is sloppy
+// writing around a picture that still decodes whole, and libpng's warnings (e.g. about an
+// incorrect sRGB profile) concern metadata, not pixels.
+bool reports_damage(const std::string& messages) {
+  std::size_t start = 0;
+  while (start < messages.size()) {
+    std::size_t end = messages.find("; ", start);
+    if (end == std::string::npos) end = messages.size();
+    const std::string_view message(messages.data() + start, end - start);
+    const bool harmless = message.starts_with("libpng warning") ||
+                          message.find("extraneous bytes before marker") != std::string::npos;
+    if (!harmless) return true;
+    start = end + 2;
+  }
+  return false;
+}
 
 class ImageSegment : public Segment {
  public:
@@ -31,17 +52,23 @@ class ImageSegment : public Segment {
     if (position_ >= images_.size()) return std::nullopt;
     const std::filesystem::path& path = images_[position_];
     Frame frame;
-    try {
-      // ANYCOLOR keeps gray images gray and gives BGR otherwise, always 8-bit, with the EXIF
-      // orientation applied as every image viewer does.
-      frame.image = cv::imread(path.string(), cv::IMREAD_ANYCOLOR);
-    } catch (const cv::Exception&) {
-      frame.image.release();
-    }
+    const std::string messages = decoder_messages_of([&] {
+      try {
+        // ANYCOLOR keeps gray images gray and gives BGR otherwise, always 8-bit, with the EXIF
+        // orientation applied as every image viewer does.
+        frame.image = cv::imread(path.string(), cv::IMREAD_ANYCOLOR);
+      } catch (const cv::Exception&) {
+        frame.image.release();
+      }
+    });
     if (frame.image.empty()) {
-      throw IoError("image '" + path.string() +
+      frame.error = "image '" + path.string() +
                     "' cannot be read: it is corrupt, truncated, not readable by this user or "
-                    "not an image OpenCV can decode; replace or remove it");
+                    "not an image OpenCV can decode" +
+                    (messages.empty() ? "" : " (" + messages + ")");
+    } else if (reports_damage(messages)) {
+      frame.image.release();
+      frame.error = "image '" + path.string() + "' is damaged: " + messages;
     }
     frame.source = path.string();
     frame.time_s = static_cast<double>(position_) / images_fps_;

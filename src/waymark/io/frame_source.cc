@@ -88,6 +88,7 @@ class SequenceSource : public FrameSource {
     frame->index = next_index_++;
     frame->time_s += segment_start_s_;
     latest_time_s_ = std::max(latest_time_s_.value_or(frame->time_s), frame->time_s);
+    if (!frame->error.empty()) return frame;
     if (frame->image.channels() == 1) {
       frame->gray = frame->image;
     } else {

@@ -23,14 +23,19 @@ struct Frame {
   // Where it came from, for messages and results: the image file's path, "video.mp4#17" (the
   // frame number within that video, 0-based) or "camera:0".
   std::string source;
+  // Empty when the frame was decoded whole. Otherwise why it was not (an image file that is
+  // corrupt, truncated or unreadable, naming the file and what the decoder said); `image` and
+  // `gray` are empty then, while index, time_s and source are set as for any frame, so a
+  // caller can report it in the frame's place and go on.
+  std::string error;
 };
 
 class FrameSource {
  public:
   virtual ~FrameSource();
-  // The next frame, or nullopt once every input has ended (a live camera does not end).
-  // Throws IoError naming the file when an image cannot be decoded (only when that image is
-  // reached, so earlier frames are delivered) or a camera stops delivering frames.
+  // The next frame, or nullopt once every input has ended (a live camera does not end). An
+  // image that cannot be decoded whole comes as a frame with `error` set. Throws IoError when
+  // a camera stops delivering frames.
   virtual std::optional<Frame> next() = 0;
 };
 

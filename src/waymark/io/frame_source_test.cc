@@ -1,6 +1,7 @@
 #include <waymark/io/frame_source.h>
 
 #include <fstream>
+#include <iterator>
 #include <string>
 #include <vector>
 
@@ -77,19 +78,43 @@ TEST(FrameSource, DefaultImageRateIsThirtyFps) {
   EXPECT_DOUBLE_EQ(frames[1].time_s, 1.0 / 30.0);
 }
 
-TEST(FrameSource, CorruptImageThrowsWhenReachedNamingIt) {
+// An image that cannot be decoded comes in its place as a frame with an error, and the frames
+// after it still come.
+TEST(FrameSource, CorruptImageComesAsAFrameWithAnErrorAndTheRestFollow) {
   TempFolder folder;
   write_gray_png(folder / "a.png", 10);
   write_text(folder / "b.jpg", "this is not a jpeg");
   write_gray_png(folder / "c.png", 30);
-  const auto source = open_frame_source({folder.path().string()});
-  ASSERT_TRUE(source->next().has_value());
-  try {
-    source->next();
-    FAIL() << "expected IoError";
-  } catch (const IoError& e) {
-    EXPECT_NE(std::string(e.what()).find("b.jpg"), std::string::npos) << e.what();
-  }
+  const std::vector<Frame> frames = read_all(*open_frame_source({folder.path().string()}));
+  ASSERT_EQ(frames.size(), 3u);
+  EXPECT_TRUE(frames[0].error.empty()) << frames[0].error;
+  EXPECT_NE(frames[1].error.find("b.jpg"), std::string::npos) << frames[1].error;
+  EXPECT_TRUE(frames[1].gray.empty());
+  EXPECT_EQ(frames[1].index, 1);
+  EXPECT_EQ(frames[1].source, (folder / "b.jpg").string());
+  EXPECT_TRUE(frames[2].error.empty()) << frames[2].error;
+  EXPECT_EQ(frames[2].gray.at<std::uint8_t>(0, 0), 30);
+}
+
+// A JPEG cut short decodes with its lower part grey and libjpeg's "Premature end of JPEG file"
+// on standard error; that frame is reported as damaged, with libjpeg's words in its error.
+TEST(FrameSource, TruncatedJpegIsDamagedNotAPicture) {
+  TempFolder folder;
+  const std::filesystem::path photo = "/usr/share/doc/opencv-doc/examples/data/left01.jpg";
+  ASSERT_TRUE(std::filesystem::exists(photo)) << "opencv-doc is missing: run scripts/setup.sh";
+  std::ifstream in(photo, std::ios::binary);
+  std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  std::ofstream(folder / "cut.jpg", std::ios::binary) << bytes.substr(0, 2048);
+  std::ofstream(folder / "whole.jpg", std::ios::binary) << bytes;
+  const std::vector<Frame> frames =
+      read_all(*open_frame_source({(folder / "cut.jpg").string(), (folder / "whole.jpg").string()}));
+  ASSERT_EQ(frames.size(), 2u);
+  EXPECT_NE(frames[0].error.find("damaged"), std::string::npos) << frames[0].error;
+  EXPECT_NE(frames[0].error.find("Premature end of JPEG file"), std::string::npos)
+      << frames[0].error;
+  EXPECT_TRUE(frames[0].gray.empty());
+  EXPECT_TRUE(frames[1].error.empty()) << frames[1].error;
+  EXPECT_EQ(frames[1].gray.size(), cv::Size(640, 480));
 }
 
 TEST(FrameSource, EveryTakesEveryNthFrameAndKeepsIndices) {
