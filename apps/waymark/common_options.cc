@@ -1,5 +1,7 @@
 #include "common_options.h"
 
+#include <unistd.h>
+
 #include <iostream>
 
 namespace waymark::cli {
@@ -61,17 +63,45 @@ UnreadableFrames::UnreadableFrames(int count)
             " could not be read (see \"error\" in the records or the report); every other "
             "frame was processed") {}
 
+namespace {
+
+void write_status(std::ostream& out, const DetectionProgress& progress) {
+  out << "detecting: " << progress.frames_read << " frames, " << progress.views_found
+      << " with the board";
+}
+
+}  // namespace
+
+ProgressLine::ProgressLine() : ProgressLine(std::cerr, ::isatty(STDERR_FILENO) == 1) {}
+
+ProgressLine::ProgressLine(std::ostream& out, bool terminal) : out_(out), terminal_(terminal) {}
+
 ProgressLine::~ProgressLine() { end(); }
 
 void ProgressLine::show(const DetectionProgress& progress) {
-  std::cerr << "\rdetecting: " << progress.frames_read << " frames, " << progress.views_found
-            << " with the board" << std::flush;
-  open_ = true;
+  if (terminal_) {
+    out_ << "\r";
+    write_status(out_, progress);
+    out_ << std::flush;
+    open_ = true;
+    return;
+  }
+  unshown_ = progress;
+  if (progress.frames_read % kLinesEvery == 0) {
+    write_status(out_, progress);
+    out_ << "\n";
+    unshown_.reset();
+  }
 }
 
 void ProgressLine::end() {
-  if (open_) std::cerr << "\n";
+  if (open_) out_ << "\n";
   open_ = false;
+  if (unshown_) {
+    write_status(out_, *unshown_);
+    out_ << "\n";
+    unshown_.reset();
+  }
 }
 
 }  // namespace waymark::cli

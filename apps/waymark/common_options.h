@@ -2,6 +2,8 @@
 // What several subcommands share, worded once: the target, camera and input options, and the
 // progress line of the commands that detect over many images.
 
+#include <optional>
+#include <ostream>
 #include <string>
 #include <vector>
 
@@ -50,12 +52,16 @@ CLI::Validator at_least(int minimum);
 // The same with an upper bound: "--decimate: must be 1 to 8 (got 9)".
 CLI::Validator in_range(int minimum, int maximum);
 
-// One status line on stderr, rewritten in place as detection goes on; it is ended (a line
-// break) when the object goes away, so whatever is printed next, a report or an error
-// message, starts on a line of its own.
+// Progress on stderr as detection goes on. On a terminal, one status line rewritten in place and
+// ended (a line break) when the object goes away, so whatever is printed next, a report or an
+// error message, starts on a line of its own. Into a file or a pipe, where rewriting would pile
+// every update into one line, a plain line every kLinesEvery frames and one for the last.
 class ProgressLine {
  public:
-  ProgressLine() = default;
+  static constexpr int kLinesEvery = 50;
+  ProgressLine();
+  // For tests: the output and whether it is a terminal, instead of stderr's.
+  ProgressLine(std::ostream& out, bool terminal);
   ProgressLine(const ProgressLine&) = delete;
   ProgressLine& operator=(const ProgressLine&) = delete;
   ~ProgressLine();
@@ -64,7 +70,10 @@ class ProgressLine {
   void end();
 
  private:
-  bool open_ = false;
+  std::ostream& out_;
+  bool terminal_;
+  bool open_ = false;                         // a terminal line waits for its line break
+  std::optional<DetectionProgress> unshown_;  // the latest status not yet written as a line
 };
 
 }  // namespace waymark::cli

@@ -422,6 +422,9 @@ TEST_F(CliTest, CalibrateWritesAFileAndAFailedRunKeepsIt) {
   }
   const CliRun r = run("calibrate --target checkerboard:9x6:25mm -o " + camera.string() + photos);
   ASSERT_EQ(r.exit_code, 0) << r.err;
+  // stderr is a file here: progress comes as plain lines, never rewritten with '\r'.
+  EXPECT_EQ(r.err.find('\r'), std::string::npos) << r.err;
+  EXPECT_EQ(r.err.rfind("detecting: 13 frames, 13 with the board\n", 0), 0u) << r.err;
   const auto summary = nlohmann::json::parse(r.out);
   // OpenCV's sample calibration of the same camera has fx = 535.9 px.
   EXPECT_NEAR(summary["camera"]["fx_px"].get<double>(), 535.9, 0.01 * 535.9);
