@@ -19,6 +19,11 @@ void CheckerboardGrid::validate() const {
                           " is too small: it needs at least 2x2 inner corners (3x3 squares); "
                           "the grid counts inner corners, not squares");
   }
+  if (cols > kMaxCornersPerSide || rows > kMaxCornersPerSide) {
+    throw InvalidArgument("checkerboard grid " + std::to_string(cols) + "x" + std::to_string(rows) +
+                          " is too large: at most " + std::to_string(kMaxCornersPerSide) +
+                          " inner corners a side");
+  }
 }
 
 Checkerboard::Checkerboard(CheckerboardGrid grid, double square_m)

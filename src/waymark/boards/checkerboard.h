@@ -26,7 +26,10 @@ struct CheckerboardGrid {
   bool orientation_unique() const;
   // "9x6 inner corners (10x7 squares)": messages state both counts, since users mix them up.
   std::string describe() const;
-  // Throws InvalidArgument unless both counts are at least 2.
+  // More corners than any camera resolves in one view (a 1920 px image would show squares of
+  // 7 px); the bound keeps a typo like 100000x100000 from printing a sheet of gigabytes.
+  static constexpr int kMaxCornersPerSide = 256;
+  // Throws InvalidArgument unless both counts are 2..kMaxCornersPerSide.
   void validate() const;
 };
 

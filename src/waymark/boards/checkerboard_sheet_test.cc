@@ -76,7 +76,17 @@ TEST(CheckerboardSheet, CentredOnA4AndLandscapeWhenWide) {
   } catch (const InvalidArgument& error) {
     EXPECT_NE(std::string(error.what()).find("9x6 inner corners (10x7 squares)"), std::string::npos)
         << error.what();
+    // Landscape: 12 squares across 277 mm, 9 squares + the 6 mm label band down 190 mm:
+    // (190 - 6) / 9 = 20.44 mm. No word of ids, which a board does not have.
+    EXPECT_NE(std::string(error.what()).find("the largest square of this grid that fits is 20.4mm"),
+              std::string::npos)
+        << error.what();
+    EXPECT_EQ(std::string(error.what()).find("ids"), std::string::npos) << error.what();
   }
+  // The size it names fits, and a tenth of a millimetre more does not.
+  EXPECT_NO_THROW(checkerboard_sheet(Checkerboard({9, 6}, 0.0204), parse_paper("a4")));
+  EXPECT_THROW(checkerboard_sheet(Checkerboard({9, 6}, 0.0205), parse_paper("a4")),
+               InvalidArgument);
 }
 
 TEST(CheckerboardSheet, PngSquaresSampleBackAtTheirPhysicalPlaces) {

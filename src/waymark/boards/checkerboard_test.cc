@@ -50,6 +50,10 @@ TEST(CheckerboardSpec, ParsesAndRejects) {
   EXPECT_THROW(parse_checkerboard_spec("checkerboard:9by6:25mm"), InvalidArgument);
   EXPECT_THROW(parse_checkerboard_spec("marker:9x6:25mm"), InvalidArgument);
   EXPECT_THROW(parse_checkerboard_spec("checkerboard:9x6"), InvalidArgument);
+  // A typo's size is refused, not allocated.
+  EXPECT_NO_THROW(parse_checkerboard_spec("checkerboard:256x256:5mm"));
+  EXPECT_THROW(parse_checkerboard_spec("checkerboard:257x6:5mm"), InvalidArgument);
+  EXPECT_THROW(parse_checkerboard_spec("checkerboard:100000x100000:25mm"), InvalidArgument);
 }
 
 }  // namespace

@@ -33,6 +33,11 @@ Camera::Camera(double fx_px, double fy_px, double cx_px, double cy_px, int width
     throw InvalidArgument("camera image size must be positive, got " + std::to_string(width_) +
                           "x" + std::to_string(height_));
   }
+  if (width_ > kMaxImageSidePx || height_ > kMaxImageSidePx) {
+    throw InvalidArgument("camera image size " + std::to_string(width_) + "x" +
+                          std::to_string(height_) + " is larger than waymark handles (" +
+                          std::to_string(kMaxImageSidePx) + " px a side)");
+  }
   if (!std::isfinite(cx_) || !std::isfinite(cy_)) {
     throw InvalidArgument("camera principal point must be finite");
   }

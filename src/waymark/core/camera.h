@@ -22,9 +22,13 @@ struct Distortion {
 
 class Camera {
  public:
+  // Widest or tallest image a camera may have: beyond any sensor, and five times a 4K frame's
+  // width, which the renderer's fine pass (Scene::downscale_factor) uses.
+  static constexpr int kMaxImageSidePx = 32768;
+
   Camera() = default;
-  // Checks the values (focal lengths > 0, size > 0, a rational denominator that cannot vanish
-  // near the image) and throws InvalidArgument naming the bad one.
+  // Checks the values (focal lengths > 0, size 1..kMaxImageSidePx, a rational denominator that
+  // cannot vanish near the image) and throws InvalidArgument naming the bad one.
   Camera(double fx_px, double fy_px, double cx_px, double cy_px, int width_px, int height_px,
          const Distortion& distortion = {});
   // A distortion-free camera with the given horizontal field of view, centred principal point.

@@ -96,6 +96,8 @@ TEST(Camera, ScaledKeepsPixelCentreConvention) {
 TEST(Camera, RejectsBadValues) {
   EXPECT_THROW(Camera(0, 500, 320, 240, 640, 480), InvalidArgument);
   EXPECT_THROW(Camera(500, 500, 320, 240, 0, 480), InvalidArgument);
+  EXPECT_THROW(Camera(500, 500, 320, 240, 40000, 480), InvalidArgument);
+  EXPECT_NO_THROW(Camera(500, 500, 320, 240, Camera::kMaxImageSidePx, 480));
   EXPECT_THROW(Camera::from_opencv(cv::Mat::eye(2, 2, CV_64F), cv::Mat(), 640, 480),
                InvalidArgument);
   EXPECT_THROW(

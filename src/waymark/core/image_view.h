@@ -10,6 +10,12 @@
 
 namespace waymark {
 
+// The largest image waymark reads or renders, in pixels: 100 MP, above today's largest camera
+// sensors (about 60 MP in phones and machine-vision cameras, 150 MP in medium format). Beyond
+// it the working buffers of detection would take gigabytes; such an input is refused with a
+// message rather than ending in an out-of-memory failure.
+inline constexpr double kMaxImagePixels = 100e6;
+
 struct GrayImageView {
   const std::uint8_t* data = nullptr;
   int width = 0;

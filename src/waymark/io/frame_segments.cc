@@ -2,6 +2,7 @@
 
 #include <chrono>
 #include <cmath>
+#include <new>
 #include <string>
 #include <string_view>
 #include <utility>
@@ -13,6 +14,7 @@
 #include <opencv2/videoio/registry.hpp>
 
 #include <waymark/core/error.h>
+#include <waymark/core/image_view.h>
 #include <waymark/io/internal/decoder_messages.h>
 
 namespace waymark::internal {
@@ -52,6 +54,7 @@ class ImageSegment : public Segment {
     if (position_ >= images_.size()) return std::nullopt;
     const std::filesystem::path& path = images_[position_];
     Frame frame;
+    bool out_of_memory = false;
     const std::string messages = decoder_messages_of([&] {
       try {
         // ANYCOLOR keeps gray images gray and gives BGR otherwise, always 8-bit, with the EXIF
@@ -59,9 +62,14 @@ class ImageSegment : public Segment {
         frame.image = cv::imread(path.string(), cv::IMREAD_ANYCOLOR);
       } catch (const cv::Exception&) {
         frame.image.release();
+      } catch (const std::bad_alloc&) {
+        frame.image.release();
+        out_of_memory = true;
       }
     });
-    if (frame.image.empty()) {
+    if (out_of_memory) {
+      frame.error = "image '" + path.string() + "' is too large to decode in the memory available";
+    } else if (frame.image.empty()) {
       frame.error = "image '" + path.string() +
                     "' cannot be read: it is corrupt, truncated, not readable by this user or "
                     "not an image OpenCV can decode" +
@@ -69,6 +77,11 @@ class ImageSegment : public Segment {
     } else if (reports_damage(messages)) {
       frame.image.release();
       frame.error = "image '" + path.string() + "' is damaged: " + messages;
+    } else if (static_cast<double>(frame.image.cols) * frame.image.rows > kMaxImagePixels) {
+      frame.error = "image '" + path.string() + "' is " + std::to_string(frame.image.cols) + "x" +
+                    std::to_string(frame.image.rows) +
+                    " px, more than waymark reads (100 megapixels); shrink it first";
+      frame.image.release();
     }
     frame.source = path.string();
     frame.time_s = static_cast<double>(position_) / images_fps_;

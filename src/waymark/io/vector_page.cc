@@ -21,6 +21,9 @@ constexpr double kPointsPerInch = 72.0;
 // Rounding slack when checking that shapes lie on the page (a nanometre).
 constexpr double kSlackM = 1e-9;
 constexpr double kMaxPngPixels = 200e6;
+// The longest page side written: a 5 m floor marker for a drone still fits; a length typed
+// with the wrong unit (25m for 25mm) is refused instead of becoming a page of kilometres.
+constexpr double kMaxPageSideM = 10.0;
 constexpr int kMinDpi = 10;
 constexpr int kMaxDpi = 4800;
 
@@ -216,6 +219,11 @@ void VectorPage::validate() const {
   if (!(width_m > 0) || !(height_m > 0) || !finite(width_m) || !finite(height_m)) {
     throw InvalidArgument("page size " + mm(width_m) + " x " + mm(height_m) +
                           " mm: both sides must be positive");
+  }
+  if (width_m > kMaxPageSideM || height_m > kMaxPageSideM) {
+    throw InvalidArgument("page size " + mm(width_m) + " x " + mm(height_m) +
+                          " mm is larger than waymark writes (10 m a side); check the target's "
+                          "length and its unit");
   }
   for (const PageRect& r : black_rects) {
     const bool sized = r.width_m > 0 && r.height_m > 0 && finite(r.width_m) && finite(r.height_m);

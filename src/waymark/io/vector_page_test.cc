@@ -289,6 +289,9 @@ TEST(VectorPage, RejectsBadLabelsAndSizes) {
   page = small_page();
   page.black_rects[0].width_m = -0.001;
   EXPECT_THROW(page.validate(), InvalidArgument);
+  page = small_page();
+  page.height_m = 10.5;  // beyond the 10 m bound
+  EXPECT_THROW(page.validate(), InvalidArgument);
   EXPECT_NO_THROW(small_page().validate());
 }
 

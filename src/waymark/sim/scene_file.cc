@@ -11,6 +11,7 @@
 #include <opencv2/imgcodecs.hpp>
 
 #include <waymark/core/error.h>
+#include <waymark/core/image_view.h>
 #include <waymark/io/atomic_file.h>
 #include <waymark/sim/ground_truth_json.h>
 #include <waymark/sim/internal/yaml_fields.h>
@@ -54,6 +55,10 @@ Camera parse_camera(const YamlFields& f, const YAML::Node& node) {
     for (std::size_t i = 0; i < n; ++i) {
       *slots[i] = f.number(list[i], "camera.distortion[" + std::to_string(i) + "]");
     }
+  }
+  if (static_cast<double>(width) * height > kMaxImagePixels) {
+    f.fail(node, "camera", "an image of " + std::to_string(width) + "x" + std::to_string(height) +
+                               " px is larger than the renderer draws (100 megapixels)");
   }
   return at_line(f, node, "camera", [&] { return Camera(fx, fy, cx, cy, width, height, d); });
 }

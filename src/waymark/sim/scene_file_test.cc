@@ -159,6 +159,14 @@ TEST(SceneFile, InvalidYamlNamesTheLine) {
   EXPECT_NE(message.find("not valid YAML"), std::string::npos) << message;
 }
 
+TEST(SceneFile, ImagesBeyondTheRenderersLimitAreRefused) {
+  const std::string huge =
+      replaced(replaced(kSmallScene, "  width: 160", "  width: 20000"), "  height: 120",
+               "  height: 20000");
+  const std::string message = format_error(huge);
+  EXPECT_NE(message.find("larger than the renderer draws"), std::string::npos) << message;
+}
+
 TEST(SceneFile, EmptyFileSaysWhatIsExpected) {
   EXPECT_NE(format_error("").find("scene.yaml: expected a map with fields camera, targets"),
             std::string::npos)
