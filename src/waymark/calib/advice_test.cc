@@ -59,7 +59,7 @@ bool mentions(const std::vector<std::string>& advice, const std::string& words) 
 
 TEST(Advice, GoodViewsGetOneReassuringLine) {
   const std::vector<std::string> advice = Fixture().advice();
-  ASSERT_EQ(advice.size(), 1u) << advice[0];
+  ASSERT_EQ(advice.size(), 1u) << ::testing::PrintToString(advice);
   EXPECT_TRUE(mentions(advice, "look good"));
 }
 

@@ -57,9 +57,9 @@ TEST(MarkerDetectorFalsePositives, NoneOnSeededNoise) {
 
 TEST(MarkerDetectorFalsePositives, NoneOnNaturalPhotos) {
   const std::filesystem::path folder = "/usr/share/doc/opencv-doc/examples/data";
-  if (!std::filesystem::is_directory(folder)) {
-    GTEST_SKIP() << folder << " is missing: install the opencv-doc package to run this test";
-  }
+  // The setup script installs opencv-doc; without it this test fails rather than passing unrun.
+  ASSERT_TRUE(std::filesystem::is_directory(folder))
+      << folder << " is missing: run scripts/setup.sh (it installs opencv-doc)";
   std::vector<std::filesystem::path> photos;
   for (const auto& entry : std::filesystem::directory_iterator(folder)) {
     const std::string ext = entry.path().extension().string();
@@ -83,9 +83,8 @@ TEST(MarkerDetectorFalsePositives, NoneOnNaturalPhotos) {
 TEST(MarkerDetectorFalsePositives, NoneWhereOnlyUncertainCellsMakeTheCode) {
   const std::filesystem::path path =
       "/usr/share/doc/opencv-doc/opencv4/html/SuccessVisualStudioWindows.jpg";
-  if (!std::filesystem::exists(path)) {
-    GTEST_SKIP() << path << " is missing: install the opencv-doc package to run this test";
-  }
+  ASSERT_TRUE(std::filesystem::exists(path))
+      << path << " is missing: run scripts/setup.sh (it installs opencv-doc)";
   const cv::Mat gray = cv::imread(path.string(), cv::IMREAD_GRAYSCALE);
   ASSERT_FALSE(gray.empty());
   const std::vector<MarkerDetection> detections =

@@ -74,14 +74,18 @@ TEST(MarkerDetectorRendered, SmallMarkersHaveCornersFromTheirWholePattern) {
 
 // Border cells under 2 px leave the side profiles no room, and the edge refinement fails on some
 // 10-12 px markers; their quads are then decoded from the segmentation's corners and kept only
-// once the pattern fit places the grid (50 of 64 found without that, 53 with it).
+// once the pattern fit places the grid (on seed 341: 50 of 64 found without that, 53 with it).
+// Over four seeds 209 of 256 are found (0.816; 51-53 a seed); the bound of 0.79 (202) leaves
+// room for 7 markers of noise and fails if the fallback's 3 in 64 (about 12 here) are lost.
 TEST(MarkerDetectorRendered, TinyMarkersAreReadFromTheSegmentationAndFittedToTheirPattern) {
   MarkerViewSpec spec = four_markers();
   spec.markers_per_image = 8;
   spec.stressors.noise_sigma_grey = 1.5;
   spec.min_side_px = 10;
   spec.max_side_px = 12;
-  expect_score("10-12 px", score_views(spec, kViews, 341), 0.82, 0.04);
+  Score total;
+  for (const std::uint64_t seed : {341u, 342u, 343u, 344u}) total += score_views(spec, kViews, seed);
+  expect_score("10-12 px, seeds 341-344", total, 0.79, 0.04);
 }
 
 // Up to 60 px the pattern fit also corrects the border's sides where blur, noise, JPEG and low

@@ -24,6 +24,17 @@ struct Score {
 
   double recall() const { return markers ? static_cast<double>(found) / markers : 0; }
   double rmse_px() const { return corners ? std::sqrt(squared_error_sum / corners) : 0; }
+
+  // Scores of several seeds summed, so that a bound does not rest on one seed's draw.
+  Score& operator+=(const Score& other) {
+    markers += other.markers;
+    found += other.found;
+    false_positives += other.false_positives;
+    off_by_more_than_1px += other.off_by_more_than_1px;
+    squared_error_sum += other.squared_error_sum;
+    corners += other.corners;
+    return *this;
+  }
 };
 
 inline Score score_views(const MarkerViewSpec& spec, int views, std::uint64_t seed,

@@ -1,11 +1,14 @@
 #include <waymark/io/overlay.h>
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <numbers>
+#include <optional>
 
 #include <gtest/gtest.h>
 #include <opencv2/core.hpp>
+#include <opencv2/imgproc.hpp>
 
 #include <waymark/core/error.h>
 
@@ -115,16 +118,60 @@ TEST(DrawAxes, AxisCrossingBehindTheCameraIsClippedNotWrapped) {
   EXPECT_EQ(lit_pixels(image(cv::Rect(0, 0, 300, 480))), 0);
 }
 
-TEST(DrawAxes, StrongDistortionAndFarAxesDoNotCrash) {
+// Pixels within 3 px of where `camera` projects some point of the target's three axes: where
+// draw_axes may draw. Sampled every 0.1 mm of the axes.
+cv::Mat axes_corridor(const Camera& camera, const Rigid3& camera_from_target, double length_m) {
+  cv::Mat corridor(480, 640, CV_8UC1, cv::Scalar(0));
+  const int samples = static_cast<int>(length_m / 1e-4);
+  for (int axis = 0; axis < 3; ++axis) {
+    for (int i = 0; i <= samples; ++i) {
+      const Eigen::Vector3d in_target = Eigen::Vector3d::Unit(axis) * (length_m * i / samples);
+      const std::optional<Eigen::Vector2d> px = camera.project(camera_from_target * in_target);
+      if (!px || !px->allFinite() || px->cwiseAbs().maxCoeff() > 1e5) continue;
+      cv::circle(corridor, cv::Point(static_cast<int>(std::lround(px->x())),
+                                     static_cast<int>(std::lround(px->y()))),
+                 3, cv::Scalar(255), cv::FILLED);
+    }
+  }
+  return corridor;
+}
+
+int lit_pixels_outside(const cv::Mat& image, const cv::Mat& corridor) {
+  int outside = 0;
+  for (int y = 0; y < image.rows; ++y) {
+    for (int x = 0; x < image.cols; ++x) {
+      const cv::Vec3b p = image.at<cv::Vec3b>(y, x);
+      // The anti-aliased stroke's faint fringe (a few grey levels) may reach past the corridor.
+      const bool drawn = std::max({p[0], p[1], p[2]}) > 40;
+      outside += drawn && corridor.at<uchar>(y, x) == 0;
+    }
+  }
+  return outside;
+}
+
+// A lens of strong barrel distortion and axes 10 m long, reaching far out of the field of view:
+// what is drawn lies on the axes' projection and nowhere else (no wrapped or folded strokes),
+// and axes from a target near the middle are drawn.
+TEST(DrawAxes, StrongDistortionAndFarAxesStayOnTheirProjection) {
   Distortion d;
   d.k1 = -0.45;
   d.k2 = 0.2;
   const Camera camera(400, 400, 320, 240, 640, 480, d);
-  cv::Mat image = black_image();
-  for (double x : {-5.0, 0.0, 5.0}) {
-    draw_axes(image, camera, facing_camera({x, 0.5, 0.2}), 10.0);
+  for (const Eigen::Vector3d& origin :
+       {Eigen::Vector3d(-5.0, 0.5, 0.2), Eigen::Vector3d(0.0, 0.5, 0.2),
+        Eigen::Vector3d(5.0, 0.5, 0.2), Eigen::Vector3d(0.1, 0.1, 1.0)}) {
+    cv::Mat image = black_image();
+    const Rigid3 pose = facing_camera(origin);
+    draw_axes(image, camera, pose, 10.0);
+    EXPECT_EQ(lit_pixels_outside(image, axes_corridor(camera, pose, 10.0)), 0)
+        << origin.transpose();
+    if (origin.z() == 1.0) {
+      EXPECT_GT(lit_pixels(image), 200) << origin.transpose();
+      const Eigen::Vector2d origin_px = *camera.project(origin);
+      EXPECT_TRUE(colour_near(image, origin_px + Eigen::Vector2d(4, 0), false, false, true))
+          << "the x axis leaves the origin in red";
+    }
   }
-  SUCCEED();
 }
 
 TEST(DrawAxes, InvalidLengthOrImageIsInvalidArgument) {
