@@ -44,4 +44,3 @@ write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/waymarkConfigVersio
 install(FILES ${CMAKE_CURRENT_BINARY_DIR}/waymarkConfig.cmake
   ${CMAKE_CURRENT_BINARY_DIR}/waymarkConfigVersion.cmake
   DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/waymark)
-install(DIRECTORY data/ DESTINATION ${CMAKE_INSTALL_DATADIR}/waymark OPTIONAL)

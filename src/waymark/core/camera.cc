@@ -143,11 +143,6 @@ Eigen::Vector2d Camera::undistort_to_normalized(const Eigen::Vector2d& pixel) co
   return p;
 }
 
-Eigen::Vector2d Camera::undistort_pixel(const Eigen::Vector2d& pixel) const {
-  const Eigen::Vector2d n = undistort_to_normalized(pixel);
-  return {fx_ * n.x() + cx_, fy_ * n.y() + cy_};
-}
-
 Eigen::Vector3d Camera::ray(const Eigen::Vector2d& pixel) const {
   const Eigen::Vector2d n = undistort_to_normalized(pixel);
   return Eigen::Vector3d(n.x(), n.y(), 1.0).normalized();

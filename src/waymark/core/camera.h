@@ -56,8 +56,6 @@ class Camera {
   // Pixel -> undistorted normalised coordinates (x/z, y/z); iterative inverse of the
   // distortion, accurate to ~1e-10 inside the image.
   Eigen::Vector2d undistort_to_normalized(const Eigen::Vector2d& pixel) const;
-  // Pixel -> the pixel an ideal pinhole with the same fx, fy, cx, cy would have seen.
-  Eigen::Vector2d undistort_pixel(const Eigen::Vector2d& pixel) const;
   // Unit-length ray through a pixel, in the camera frame.
   Eigen::Vector3d ray(const Eigen::Vector2d& pixel) const;
 

@@ -56,7 +56,6 @@ PlanarPose solve_planar_pose(const Camera& camera,
                              const std::vector<Eigen::Vector3d>& points_in_target,
                              const std::vector<Eigen::Vector2d>& points_px,
                              const PlanarPoseOptions& options) {
-  options.validate();
   check_input(points_in_target, points_px);
   std::vector<cv::Point3d> object;
   std::vector<cv::Point2d> image;

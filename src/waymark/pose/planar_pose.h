@@ -18,7 +18,6 @@ struct PlanarPoseOptions {
   // Levenberg-Marquardt refinement of the better closed-form (IPPE) solution; off only to
   // study the closed-form start. Default on.
   bool refine = true;
-  void validate() const {}
 };
 
 struct PlanarPose {

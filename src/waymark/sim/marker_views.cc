@@ -448,16 +448,6 @@ MarkerView random_marker_view(const MarkerViewSpec& spec, std::uint64_t seed) {
   return view;
 }
 
-std::vector<MarkerView> random_marker_views(const MarkerViewSpec& spec, int count,
-                                            std::uint64_t seed) {
-  std::vector<MarkerView> views;
-  views.reserve(static_cast<std::size_t>(std::max(count, 0)));
-  for (int i = 0; i < count; ++i) {
-    views.push_back(random_marker_view(spec, seed + static_cast<std::uint64_t>(i)));
-  }
-  return views;
-}
-
 cv::Mat random_empty_marker_view(const MarkerViewSpec& spec, std::uint64_t seed) {
   spec.validate();
   Draw draw(seed);

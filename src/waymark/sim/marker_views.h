@@ -133,10 +133,6 @@ struct MarkerView {
 // markers or a larger image).
 MarkerView random_marker_view(const MarkerViewSpec& spec, std::uint64_t seed);
 
-// `count` views; view i is random_marker_view(spec, seed + i).
-std::vector<MarkerView> random_marker_views(const MarkerViewSpec& spec, int count,
-                                            std::uint64_t seed);
-
 // A frame without markers: the spec's background, conditions and image-wide stressors (light,
 // blur, noise), for false-positive counts.
 cv::Mat random_empty_marker_view(const MarkerViewSpec& spec, std::uint64_t seed);
