@@ -37,4 +37,22 @@ inline std::optional<double> bilinear_or_none(const GrayImageView& image, double
   return sample_bilinear(image, x, y);
 }
 
+// The greys at (x0 + (k * spacing) * dx, y0 + (k * spacing) * dy) for k = first..last, into
+// out[0 .. last - first], the same values as bilinear_or_none gives one by one; false when any of
+// them is outside (out then holds nothing useful). Each coordinate moves monotonically with k, in
+// floating point too, so the two ends decide for every point between: a profile across an edge
+// pays for one test instead of one per sample.
+inline bool sample_line(const GrayImageView& image, double x0, double y0, double dx, double dy,
+                        double spacing, int first, int last, double* out) {
+  if (image.width < 2 || image.height < 2) return false;
+  auto x_at = [&](int k) { return x0 + (k * spacing) * dx; };
+  auto y_at = [&](int k) { return y0 + (k * spacing) * dy; };
+  if (!inside_for_bilinear(image, x_at(first), y_at(first)) ||
+      !inside_for_bilinear(image, x_at(last), y_at(last))) {
+    return false;
+  }
+  for (int k = first; k <= last; ++k) *out++ = sample_bilinear(image, x_at(k), y_at(k));
+  return true;
+}
+
 }  // namespace waymark

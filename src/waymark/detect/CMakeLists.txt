@@ -18,6 +18,7 @@ waymark_add_module(detect
 if(WAYMARK_BUILD_TESTS)
   waymark_add_test(detect internal/blob_segmentation_test.cc)
   waymark_add_test(detect internal/contour_hull_test.cc)
+  waymark_add_test(detect internal/line_fit_test.cc)
   waymark_add_test(detect internal/threshold_test.cc)
   waymark_add_test(detect marker_detector_ids_test.cc EXHAUSTIVE)
   waymark_add_test(detect marker_detector_cross_family_test.cc EXHAUSTIVE)

@@ -210,16 +210,9 @@ std::optional<Line2> measure_side(const cv::Mat& gray, const Eigen::Vector2d& a,
     Profile profile;
     profile.base = a + t * along;
     profile.first = grey_buffer.size();
-    bool inside = true;
-    for (int k = -reach_px; k <= reach_px && inside; ++k) {
-      const Eigen::Vector2d p = profile.base + k * to_light;
-      const std::optional<double> grey = bilinear_or_none(image, p.x(), p.y());
-      if (!grey)
-        inside = false;
-      else
-        grey_buffer.push_back(*grey);
-    }
-    if (!inside) {
+    grey_buffer.resize(profile.first + samples);
+    if (!sample_line(image, profile.base.x(), profile.base.y(), to_light.x(), to_light.y(), 1,
+                     -reach_px, reach_px, &grey_buffer[profile.first])) {
       grey_buffer.resize(profile.first);
       continue;
     }
@@ -285,15 +278,10 @@ std::optional<Line2> measure_side(const cv::Mat& gray, const Eigen::Vector2d& a,
     small_profiles.resize(profiles.size());
     for (std::size_t i = 0; i < profiles.size(); ++i) {
       std::vector<double>& greys = small_profiles[i];
-      greys.clear();
-      for (int k = -half; k <= half; ++k) {
-        const Eigen::Vector2d p = profiles[i].base + (k * kSmallCellSpacingPx) * to_light;
-        const std::optional<double> grey = bilinear_or_none(image, p.x(), p.y());
-        if (!grey) {
-          greys.clear();
-          break;
-        }
-        greys.push_back(*grey);
+      greys.resize(static_cast<std::size_t>(2 * half + 1));
+      if (!sample_line(image, profiles[i].base.x(), profiles[i].base.y(), to_light.x(),
+                       to_light.y(), kSmallCellSpacingPx, -half, half, greys.data())) {
+        greys.clear();
       }
       cut_at_light_peak(greys);
       small_darks.push_back(greys.empty() ? dark_ends[i] : greys.front());
@@ -315,12 +303,10 @@ std::optional<Line2> measure_side(const cv::Mat& gray, const Eigen::Vector2d& a,
     if (greys.back() - greys.front() < 0.5 * step) continue;
     std::optional<double> peak;
     if (blurred) {
-      fine.clear();
-      for (int k = -fine_half; k <= fine_half; ++k) {
-        const Eigen::Vector2d p = profile.base + (k * kBlurredSampleSpacingPx) * to_light;
-        const std::optional<double> grey = bilinear_or_none(image, p.x(), p.y());
-        if (!grey) break;
-        fine.push_back(*grey);
+      fine.resize(static_cast<std::size_t>(2 * fine_half + 1));
+      if (!sample_line(image, profile.base.x(), profile.base.y(), to_light.x(), to_light.y(),
+                       kBlurredSampleSpacingPx, -fine_half, fine_half, fine.data())) {
+        fine.clear();
       }
       cut_at_light_peak(fine);
       if (static_cast<int>(fine.size()) == 2 * fine_half + 1) {
