@@ -8,6 +8,7 @@
 
 #include <waymark/core/bilinear.h>
 #include <waymark/detect/internal/line_fit.h>
+#include <waymark/detect/internal/median_of_five.h>
 
 namespace waymark::internal {
 namespace {
@@ -52,9 +53,12 @@ double median(const std::vector<double>& values, std::vector<double>& scratch) {
 // Levels are taken over a window of this many neighbouring profiles.
 constexpr int kLevelWindow = 5;
 
-// The median of values[lo, hi), at most kLevelWindow of them: an insertion sort on the stack (it
-// runs several times per profile, where allocating or nth_element would cost more than the rest).
+// The median of values[lo, hi), at most kLevelWindow of them. It runs several times per profile,
+// where allocating or nth_element would cost more than the rest of the side's measurement: a full
+// window by a min/max network, a shorter one by an insertion sort on the stack.
 double window_median(const std::vector<double>& values, int lo, int hi) {
+  static_assert(kLevelWindow == 5, "median_of_five is for windows of five");
+  if (hi - lo == kLevelWindow) return median_of_five(values.data() + lo);
   std::array<double, kLevelWindow> window;
   int count = 0;
   for (int i = lo; i < hi; ++i) {
