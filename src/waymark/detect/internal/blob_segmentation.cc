@@ -295,7 +295,9 @@ namespace {
 
 // Suzuki & Abe's border following from `first` (see trace_boundary). `Checked`: whether
 // neighbours may lie outside the image (and count as unset there); blobs away from the border
-// skip that test on every step.
+// skip that test on every step. A checked border pays for the test only at its pixels on the
+// image's edge: elsewhere all eight neighbours are inside (the photos' background blobs reach the
+// edge with boundaries of thousands of pixels, whose neighbour tests were a third of the trace).
 template <bool Checked>
 void follow_border(const cv::Mat& mask, cv::Point first, bool is_hole, std::size_t max_points,
                    std::vector<cv::Point>& boundary) {
@@ -305,8 +307,12 @@ void follow_border(const cv::Mat& mask, cv::Point first, bool is_hole, std::size
   const auto stride = static_cast<std::ptrdiff_t>(mask.step[0]);
   const std::ptrdiff_t step[8] = {1,  1 - stride, -stride, -stride - 1,
                                   -1, stride - 1, stride,  stride + 1};
-  const auto is_set = [&](const std::uint8_t* pixel, cv::Point at, int s) {
+  const auto on_edge = [&](cv::Point at) {
+    return Checked && (at.x == 0 || at.y == 0 || at.x == mask.cols - 1 || at.y == mask.rows - 1);
+  };
+  const auto is_set = [&](const std::uint8_t* pixel, cv::Point at, bool edge, int s) {
     if constexpr (Checked) {
+      if (!edge) return pixel[step[s]] != 0;
       const int x = at.x + kDx[s];
       const int y = at.y + kDy[s];
       if (x < 0 || y < 0 || x >= mask.cols || y >= mask.rows) return false;
@@ -319,9 +325,10 @@ void follow_border(const cv::Mat& mask, cv::Point first, bool is_hole, std::size
   const int from = is_hole ? 0 : 4;
   int s = from;
   // The first set neighbour clockwise from there is where the border closes.
+  const bool first_on_edge = on_edge(first);
   do {
     s = (s + 7) & 7;
-  } while (!is_set(first_pixel, first, s) && s != from);
+  } while (!is_set(first_pixel, first, first_on_edge, s) && s != from);
   if (s == from) {  // an isolated pixel
     boundary.push_back(first);
     return;
@@ -331,9 +338,10 @@ void follow_border(const cv::Mat& mask, cv::Point first, bool is_hole, std::size
   cv::Point point = first;
   for (;;) {
     // The next border pixel is the first set neighbour counter-clockwise after the previous one.
+    const bool edge = on_edge(point);
     do {
       s = (s + 1) & 7;
-    } while (!is_set(here, point, s));
+    } while (!is_set(here, point, edge, s));
     boundary.push_back(point);
     const std::uint8_t* const next = here + step[s];
     if ((next == first_pixel && here == last_pixel) || boundary.size() > max_points) return;
