@@ -6,18 +6,29 @@
 
 #include <waymark/calib/calibration_error.h>
 #include <waymark/calib/sharpness.h>
+#include <waymark/core/error.h>
 
 namespace waymark {
 
 DetectedViews detect_views(FrameSource& source, const Checkerboard& board,
                            const CheckerboardDetectorOptions& detector_options,
-                           const DetectionProgressCallback& progress) {
+                           const DetectionProgressCallback& progress,
+                           const Camera* camera_for_size) {
   const CheckerboardDetector detector(board.grid(), detector_options);
   DetectedViews out;
   std::string first_source;
   DetectionProgress status;
   while (std::optional<Frame> frame = source.next()) {
-    if (status.frames_read == 0) {
+    if (!frame->error.empty()) {
+      out.unreadable_frames.push_back(frame->error);
+      ++status.frames_read;
+      status.source = frame->source;
+      status.board_found = false;
+      if (progress) progress(status);
+      continue;
+    }
+    if (camera_for_size != nullptr) check_frame_size(*camera_for_size, *frame);
+    if (out.views.empty() && out.frames_without_board.empty()) {
       out.width_px = frame->gray.cols;
       out.height_px = frame->gray.rows;
       first_source = frame->source;
@@ -45,7 +56,10 @@ DetectedViews detect_views(FrameSource& source, const Checkerboard& board,
     }
     if (progress) progress(status);
   }
-  if (status.frames_read == 0) {
+  if (status.frames_read == static_cast<int>(out.unreadable_frames.size())) {
+    if (!out.unreadable_frames.empty()) {
+      throw CalibrationError("no frame could be read: " + out.unreadable_frames.front());
+    }
     throw CalibrationError(
         "the inputs hold no frames: give image files, a folder of images or "
         "a video");
@@ -57,6 +71,22 @@ DetectedViews detect_views(FrameSource& source, const Checkerboard& board,
                            "board of 10x7 squares) and that the whole board is in view");
   }
   return out;
+}
+
+void write_unreadable_frames(std::ostream& out, const std::vector<std::string>& messages) {
+  if (messages.empty()) return;
+  out << "could not read " << messages.size() << " frames:\n";
+  for (const std::string& message : messages) out << "  " << message << "\n";
+}
+
+void check_frame_size(const Camera& camera, const Frame& frame) {
+  if (camera.width_px() != frame.gray.cols || camera.height_px() != frame.gray.rows) {
+    throw InvalidArgument("the camera file is for " + std::to_string(camera.width_px()) + "x" +
+                          std::to_string(camera.height_px()) + " images but " + frame.source +
+                          " is " + std::to_string(frame.gray.cols) + "x" +
+                          std::to_string(frame.gray.rows) +
+                          "; use the calibration made at this resolution");
+  }
 }
 
 }  // namespace waymark
