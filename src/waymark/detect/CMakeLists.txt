@@ -1,5 +1,6 @@
 waymark_add_module(detect
   SOURCES marker_detector.cc
+          internal/blob_necks.cc
           internal/blob_segmentation.cc
           internal/cell_decoding.cc
           internal/cell_sampling.cc
@@ -16,6 +17,7 @@ waymark_add_module(detect
   DEPENDS waymark_core waymark_markers opencv_imgproc)
 
 if(WAYMARK_BUILD_TESTS)
+  waymark_add_test(detect internal/blob_necks_test.cc)
   waymark_add_test(detect internal/blob_segmentation_test.cc)
   waymark_add_test(detect internal/contour_hull_test.cc)
   waymark_add_test(detect internal/threshold_test.cc)

@@ -171,6 +171,7 @@ struct MarkerDetector::Impl {
     }
     search.decimation = options.decimation;
     search.min_contrast_grey = options.min_contrast_grey;
+    search.cut_blob_necks = options.cut_blob_necks;
     search.min_side_px = std::max(4.0, options.min_side_px * smallest_border_ratio);
   }
 

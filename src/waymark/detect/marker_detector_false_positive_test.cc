@@ -69,12 +69,18 @@ TEST(MarkerDetectorFalsePositives, NoneOnNaturalPhotos) {
   }
   std::sort(photos.begin(), photos.end());
   ASSERT_GE(photos.size(), 10u);
-  const MarkerDetector detector(all_families());
-  for (const std::filesystem::path& path : photos) {
-    const cv::Mat gray = cv::imread(path.string(), cv::IMREAD_GRAYSCALE);
-    if (gray.empty()) continue;
-    const std::vector<MarkerDetection> detections = detector.detect(view_of(gray));
-    EXPECT_TRUE(detections.empty()) << path.filename() << ": " << describe(detections);
+  // Also with blobs cut at their necks, which tries the pieces of clutter that gives no quad.
+  for (const bool cut_blob_necks : {false, true}) {
+    MarkerDetectorOptions options = all_families();
+    options.cut_blob_necks = cut_blob_necks;
+    const MarkerDetector detector(options);
+    for (const std::filesystem::path& path : photos) {
+      const cv::Mat gray = cv::imread(path.string(), cv::IMREAD_GRAYSCALE);
+      if (gray.empty()) continue;
+      const std::vector<MarkerDetection> detections = detector.detect(view_of(gray));
+      EXPECT_TRUE(detections.empty()) << path.filename() << (cut_blob_necks ? " (necks cut)" : "")
+                                      << ": " << describe(detections);
+    }
   }
 }
 

@@ -21,11 +21,13 @@ constexpr double kTolerancePx = 2.0;
 struct Count {
   int tags = 0;
   int found = 0;
-  int wrong = 0;  // detections of no tag in view, or with a corner further off
+  int wrong = 0;      // detections of no tag in view, or with a corner further off
+  int wrong_ids = 0;  // of those, detections of no tag in view
 };
 
-Count count_tags(const MarkerObjectViewSpec& spec, int views, std::uint64_t seed) {
-  const MarkerDetector detector;
+Count count_tags(const MarkerObjectViewSpec& spec, int views, std::uint64_t seed,
+                 const MarkerDetectorOptions& options = {}) {
+  const MarkerDetector detector(options);
   Count count;
   for (int v = 0; v < views; ++v) {
     const MarkerObjectView view =
@@ -47,7 +49,14 @@ Count count_tags(const MarkerObjectViewSpec& spec, int views, std::uint64_t seed
         break;
       }
     }
-    count.wrong += static_cast<int>(std::count(matched.begin(), matched.end(), false));
+    for (std::size_t i = 0; i < detections.size(); ++i) {
+      if (matched[i]) continue;
+      ++count.wrong;
+      const bool in_view = std::any_of(view.tags.begin(), view.tags.end(), [&](const ObjectTag& t) {
+        return t.marker.id == detections[i].id;
+      });
+      if (!in_view) ++count.wrong_ids;
+    }
   }
   return count;
 }
@@ -67,6 +76,26 @@ TEST(MarkerDetectorObjects, TagsWithAQuarterCellOfPaperToTheFaceEdge) {
   const Count count = count_tags(spec, 12, 7001);
   EXPECT_GE(count.found, 0.45 * count.tags) << count.found << " of " << count.tags;
   EXPECT_EQ(count.wrong, 0);
+}
+
+// The same tags, over twice the views, with the border cut from what lies beyond the paper where
+// the image shows the paper as a light ridge (MarkerDetectorOptions::cut_blob_necks): 59 -> 69 of
+// 111 found within 2 px. On other seeds a few found this way have a corner 2..3.3 px off (5 of
+// 139 over 12 views from each of 7001, 8001, 9001, 10001), where a side still runs partly along
+// the paper's edge; none here.
+TEST(MarkerDetectorObjects, TagsWithAQuarterCellOfPaperCutFromTheFaceBeyond) {
+  MarkerObjectViewSpec spec;
+  spec.conditions = MarkerObjectViewSpec::Conditions::kClean;
+  spec.min_margin_cells = 0.25;
+  spec.max_margin_cells = 0.5;
+  spec.min_side_px = 30;
+  spec.max_side_px = 80;
+  MarkerDetectorOptions options;
+  options.cut_blob_necks = true;
+  const Count count = count_tags(spec, 24, 7001, options);
+  EXPECT_GE(count.found, 0.58 * count.tags) << count.found << " of " << count.tags;
+  EXPECT_EQ(count.wrong_ids, 0);
+  EXPECT_LE(count.wrong, 1);
 }
 
 }  // namespace

@@ -10,6 +10,7 @@
 
 #include <opencv2/imgproc.hpp>
 
+#include <waymark/detect/internal/blob_necks.h>
 #include <waymark/detect/internal/blob_segmentation.h>
 #include <waymark/detect/internal/contour_hull.h>
 #include <waymark/detect/internal/threshold.h>
@@ -27,6 +28,15 @@ constexpr int kMinBridgedBoxPx = 24;
 // A cut ring's boundary still encloses the ring's own dark pixels (and the data cells joined to
 // it): at least this fraction of its outline's area (an 8-cell ring alone is 0.44).
 constexpr double kMinCutRingSolidity = 0.4;
+// Only dark blobs whose box is at least this many searched px each way are cut at their necks
+// (blob_necks.h) when they give no quad: most clutter is smaller, and cutting costs a pass over
+// the blob's box.
+constexpr int kMinCutBoxPx = 20;
+// Nor are blobs whose box is larger than this either way, searched px, or whose pixels fill less
+// than kMinCutFill of it: a dark face or shadow joined to a few borders is no larger, and the dark
+// regions of a textured background that span the image are sparse.
+constexpr int kMaxCutBoxPx = 320;
+constexpr double kMinCutFill = 0.2;
 
 // Twice the area enclosed by a closed polygon (non-negative).
 std::int64_t area2(std::span<const cv::Point> polygon) {
@@ -182,95 +192,163 @@ bool bridge_ring_gap(std::span<const cv::Point> contour, std::span<const cv::Poi
   return detours == 1;
 }
 
-}  // namespace
+// The quad of one blob's boundary, on the boundary pixels' centres, if it passes the tests of
+// find_quad_candidates(); `contour`, `bridged`, `hull` and `hull_points` are scratch.
+struct BlobQuad {
+  Quad corners;
+  bool gap_bridged = false;
+};
 
-std::vector<QuadCandidate> find_quad_candidates(const cv::Mat& gray, const QuadSearch& search) {
-  const cv::Mat mask = dark_mask(gray, search.min_contrast_grey);
+std::optional<BlobQuad> blob_quad(const BlobSegmentation& segmentation, const Blob& blob,
+                                  double min_side, std::size_t max_perimeter,
+                                  std::vector<cv::Point>& contour, std::vector<cv::Point>& bridged,
+                                  std::vector<int>& hull, std::vector<cv::Point>& hull_points) {
+  const bool is_outer = !blob.is_hole;
+  // The boundary's box: a dark blob's own; a hole's border runs on the dark pixels around it.
+  const int margin = is_outer ? 0 : 1;
+  const int box_width = blob.max_x - blob.min_x + 1 + 2 * margin;
+  const int box_height = blob.max_y - blob.min_y + 1 + 2 * margin;
+  const double box_area = static_cast<double>(box_width) * box_height;
+  if (is_outer) {
+    // Bounds from the labelling reject most clutter before its boundary is traced, and never a
+    // blob the tests below keep: the boundary's area as measured below is the area inside it
+    // less one pixel (0.5 for an isolated pixel), so at most row_span_pixels - 0.5; its hull's
+    // is at least the extreme points' hexagon's; its length at least twice the longer box side
+    // less 2 (there and back).
+    const double max_area = blob.row_span_pixels - 0.5;
+    if (max_area < 0.25 * box_area) return std::nullopt;
+    const double min_perimeter = 2.0 * (std::max(box_width, box_height) - 1);
+    const double hexagon_area = 0.5 * static_cast<double>(area2(blob.extreme_points));
+    if (max_area < kMinSolidity * (hexagon_area + 0.5 * min_perimeter)) return std::nullopt;
+  }
+  // A boundary longer than any the tests below keep is not followed round.
+  segmentation.trace_boundary(blob, contour, max_perimeter);
+  double perimeter = static_cast<double>(contour.size());
+  if (perimeter < 4 * min_side - 4 || contour.size() > max_perimeter) return std::nullopt;
+  // The traced boundary runs along pixel centres, so its area misses about half a pixel all
+  // round; add it back before comparing with the hull.
+  double area = 0.5 * static_cast<double>(area2(contour)) + 0.5 * perimeter;
+  if (area < 0.25 * box_area && !is_outer) return std::nullopt;
+  std::array<cv::Point, 16> outline;
+  const double octagon_area = 0.5 * static_cast<double>(extreme_octagon_area2(contour, outline));
+  bool gap_bridged = false;
+  if (area < 0.25 * box_area || area < kMinSolidity * (octagon_area + 0.5 * perimeter)) {
+    if (!is_outer || std::min(box_width, box_height) < kMinBridgedBoxPx ||
+        area < kMinCutRingSolidity * (octagon_area + 0.5 * perimeter) ||
+        !bridge_ring_gap(contour, outline, bridged)) {
+      return std::nullopt;
+    }
+    contour.swap(bridged);
+    gap_bridged = true;
+    perimeter = static_cast<double>(contour.size());
+    area = 0.5 * static_cast<double>(area2(contour)) + 0.5 * perimeter;
+    if (area < kMinSolidity * (octagon_area + 0.5 * perimeter)) return std::nullopt;
+  }
+  contour_hull(contour, hull);
+  hull_points.clear();
+  for (int i : hull) hull_points.push_back(contour[static_cast<std::size_t>(i)]);
+  const double hull_area = 0.5 * static_cast<double>(area2(hull_points)) + 0.5 * perimeter;
+  if (area < kMinSolidity * hull_area) return std::nullopt;
+
+  std::optional<Quad> quad = fit_quad(contour, hull, std::max(2.0, min_side - 1));
+  // A gap at a corner may leave the boundary solid enough with its detour through the inside,
+  // yet too long beside a side's own points for that side's line: the bridged boundary has none.
+  if (!quad && is_outer && !gap_bridged && std::min(box_width, box_height) >= kMinBridgedBoxPx &&
+      bridge_ring_gap(contour, outline, bridged)) {
+    contour_hull(bridged, hull);
+    quad = fit_quad(bridged, hull, std::max(2.0, min_side - 1));
+    gap_bridged = true;
+  }
+  if (!quad) return std::nullopt;
+  return BlobQuad{*quad, gap_bridged};
+}
+
+// Where the quads of one mask of the searched image go, and how the mask's pixels map to its.
+struct MaskPlacement {
+  cv::Point origin;  // the searched image's pixel at the mask's (0, 0)
+  // What is done with a dark blob of marker size that gives no quad: the blobs of the dark mask
+  // are cut at their necks, and the pieces of a cut blob opened (blob_necks.h); each is tried
+  // again.
+  enum class Retry { kCutAtNecks, kOpen, kNone };
+  Retry retry = Retry::kCutAtNecks;
+};
+
+void append_quads(const cv::Mat& gray, const cv::Mat& mask, const QuadSearch& search,
+                  const MaskPlacement& placement, std::vector<QuadCandidate>& candidates);
+
+// A dark blob of marker size that gave no quad may be a border joined through a narrow margin to
+// what lies beyond it (blob_necks.h): it is cut at its necks, or, a piece of a cut blob, opened,
+// and tried once more.
+void append_quads_of_retried_blob(const cv::Mat& gray, const cv::Mat& mask, const Blob& blob,
+                                  const QuadSearch& search, const MaskPlacement& placement,
+                                  std::vector<QuadCandidate>& candidates) {
+  MaskPlacement parts;
+  const bool cut = placement.retry == MaskPlacement::Retry::kCutAtNecks;
+  const cv::Mat retried =
+      cut ? cut_blob_at_necks(gray, mask, blob, parts.origin) : open_blob(mask, blob, parts.origin);
+  parts.origin += placement.origin;
+  parts.retry = cut ? MaskPlacement::Retry::kOpen : MaskPlacement::Retry::kNone;
+  QuadSearch dark_only = search;
+  dark_only.want_light_inside = false;
+  append_quads(gray, retried, dark_only, parts, candidates);
+}
+
+// The quads of the dark blobs of `mask` (and of its holes if the search wants them), placed in
+// the searched image `gray`, appended to `candidates`.
+void append_quads(const cv::Mat& gray, const cv::Mat& mask, const QuadSearch& search,
+                  const MaskPlacement& placement, std::vector<QuadCandidate>& candidates) {
   const BlobSegmentation segmentation(mask, search.want_dark_inside, search.want_light_inside);
-
   const double scale = search.decimation;
   const double min_side = search.min_side_px / scale;
-  const std::size_t max_perimeter = 2 * static_cast<std::size_t>(gray.cols + gray.rows);
-  std::vector<QuadCandidate> candidates;
+  const std::size_t max_perimeter = 2 * static_cast<std::size_t>(mask.cols + mask.rows);
   std::vector<cv::Point> contour;
   std::vector<cv::Point> bridged;
   std::vector<int> hull;
   std::vector<cv::Point> hull_points;
   for (const Blob& blob : segmentation.blobs()) {
     const bool is_outer = !blob.is_hole;
-    // The boundary's box: a dark blob's own; a hole's border runs on the dark pixels around it.
     const int margin = is_outer ? 0 : 1;
     const int box_width = blob.max_x - blob.min_x + 1 + 2 * margin;
     const int box_height = blob.max_y - blob.min_y + 1 + 2 * margin;
     if (box_width < min_side - 1 || box_height < min_side - 1) continue;
-    const double box_area = static_cast<double>(box_width) * box_height;
-    if (is_outer) {
-      // Bounds from the labelling reject most clutter before its boundary is traced, and never a
-      // blob the tests below keep: the boundary's area as measured below is the area inside it
-      // less one pixel (0.5 for an isolated pixel), so at most row_span_pixels - 0.5; its hull's
-      // is at least the extreme points' hexagon's; its length at least twice the longer box side
-      // less 2 (there and back).
-      const double max_area = blob.row_span_pixels - 0.5;
-      if (max_area < 0.25 * box_area) continue;
-      const double min_perimeter = 2.0 * (std::max(box_width, box_height) - 1);
-      const double hexagon_area = 0.5 * static_cast<double>(area2(blob.extreme_points));
-      if (max_area < kMinSolidity * (hexagon_area + 0.5 * min_perimeter)) continue;
-    }
-    // A boundary longer than any the tests below keep is not followed round.
-    segmentation.trace_boundary(blob, contour, max_perimeter);
-    double perimeter = static_cast<double>(contour.size());
-    if (perimeter < 4 * min_side - 4 || contour.size() > max_perimeter) continue;
-    // The traced boundary runs along pixel centres, so its area misses about half a pixel all
-    // round; add it back before comparing with the hull.
-    double area = 0.5 * static_cast<double>(area2(contour)) + 0.5 * perimeter;
-    if (area < 0.25 * box_area && !is_outer) continue;
-    std::array<cv::Point, 16> outline;
-    const double octagon_area = 0.5 * static_cast<double>(extreme_octagon_area2(contour, outline));
-    bool gap_bridged = false;
-    if (area < 0.25 * box_area || area < kMinSolidity * (octagon_area + 0.5 * perimeter)) {
-      if (!is_outer || std::min(box_width, box_height) < kMinBridgedBoxPx ||
-          area < kMinCutRingSolidity * (octagon_area + 0.5 * perimeter) ||
-          !bridge_ring_gap(contour, outline, bridged)) {
-        continue;
+    const std::optional<BlobQuad> quad =
+        blob_quad(segmentation, blob, min_side, max_perimeter, contour, bridged, hull, hull_points);
+    if (!quad) {
+      if (is_outer && placement.retry != MaskPlacement::Retry::kNone &&
+          std::min(box_width, box_height) >= kMinCutBoxPx &&
+          std::max(box_width, box_height) <= kMaxCutBoxPx &&
+          blob.pixel_count >= kMinCutFill * box_width * box_height) {
+        append_quads_of_retried_blob(gray, mask, blob, search, placement, candidates);
       }
-      contour.swap(bridged);
-      gap_bridged = true;
-      perimeter = static_cast<double>(contour.size());
-      area = 0.5 * static_cast<double>(area2(contour)) + 0.5 * perimeter;
-      if (area < kMinSolidity * (octagon_area + 0.5 * perimeter)) continue;
+      continue;
     }
-    contour_hull(contour, hull);
-    hull_points.clear();
-    for (int i : hull) hull_points.push_back(contour[static_cast<std::size_t>(i)]);
-    const double hull_area = 0.5 * static_cast<double>(area2(hull_points)) + 0.5 * perimeter;
-    if (area < kMinSolidity * hull_area) continue;
-
-    std::optional<Quad> quad = fit_quad(contour, hull, std::max(2.0, min_side - 1));
-    // A gap at a corner may leave the boundary solid enough with its detour through the inside,
-    // yet too long beside a side's own points for that side's line: the bridged boundary has none.
-    if (!quad && is_outer && !gap_bridged && std::min(box_width, box_height) >= kMinBridgedBoxPx &&
-        bridge_ring_gap(contour, outline, bridged)) {
-      contour_hull(bridged, hull);
-      quad = fit_quad(bridged, hull, std::max(2.0, min_side - 1));
-      gap_bridged = true;
-    }
-    if (!quad) continue;
     QuadCandidate candidate;
     candidate.dark_inside = is_outer;
-    candidate.gap_bridged = gap_bridged;
+    candidate.gap_bridged = quad->gap_bridged;
     // The boundary pixels are the dark ones: the edge lies half a pixel further toward the light
     // side (outward for a dark square, inward for a light hole).
-    const Eigen::Vector2d centre = 0.25 * ((*quad)[0] + (*quad)[1] + (*quad)[2] + (*quad)[3]);
+    const Quad& corners = quad->corners;
+    const Eigen::Vector2d centre = 0.25 * (corners[0] + corners[1] + corners[2] + corners[3]);
+    const Eigen::Vector2d origin(placement.origin.x, placement.origin.y);
     for (int k = 0; k < 4; ++k) {
-      const Eigen::Vector2d away = ((*quad)[k] - centre).normalized();
+      const Eigen::Vector2d away = (corners[k] - centre).normalized();
       // Moving each side by 0.5 px moves a corner of a right angle by 0.5 * sqrt(2) px.
       const Eigen::Vector2d shifted =
-          (*quad)[k] + (is_outer ? 1.0 : -1.0) * 0.5 * std::sqrt(2.0) * away;
+          corners[k] + (is_outer ? 1.0 : -1.0) * 0.5 * std::sqrt(2.0) * away;
       candidate.corners_px[k] =
-          (shifted + Eigen::Vector2d(0.5, 0.5)) * scale - Eigen::Vector2d(0.5, 0.5);
+          (origin + shifted + Eigen::Vector2d(0.5, 0.5)) * scale - Eigen::Vector2d(0.5, 0.5);
     }
     candidates.push_back(candidate);
   }
+}
+
+}  // namespace
+
+std::vector<QuadCandidate> find_quad_candidates(const cv::Mat& gray, const QuadSearch& search) {
+  std::vector<QuadCandidate> candidates;
+  MaskPlacement whole;
+  if (!search.cut_blob_necks) whole.retry = MaskPlacement::Retry::kNone;
+  append_quads(gray, dark_mask(gray, search.min_contrast_grey), search, whole, candidates);
   return candidates;
 }
 

@@ -29,6 +29,7 @@ struct QuadSearch {
   double min_side_px = 8;          // full-resolution pixels
   bool want_dark_inside = true;    // look for outer boundaries of dark blobs
   bool want_light_inside = false;  // look for boundaries of light holes in dark blobs
+  bool cut_blob_necks = false;     // MarkerDetectorOptions::cut_blob_necks
 };
 
 // The quads of `gray` (the searched, possibly decimated, image), in a deterministic order (that of
@@ -37,7 +38,10 @@ struct QuadSearch {
 // the rest by size and convexity of their traced boundary, before any line fitting. A dark blob of
 // 24 px or more whose boundary is not convex enough, or gives no quad, but leaves its outline
 // through one gap of at most an eighth of its length (a light occluder cutting a marker's black
-// ring) is fitted again with that detour bridged (QuadCandidate::gap_bridged).
+// ring) is fitted again with that detour bridged (QuadCandidate::gap_bridged). With
+// cut_blob_necks, a dark blob whose box is 20..320 px each way, a fifth or more of it dark, that
+// gives no quad is cut at its necks and its pieces tried (blob_necks.h), and a piece that gives no
+// quad is opened and tried once more.
 std::vector<QuadCandidate> find_quad_candidates(const cv::Mat& gray, const QuadSearch& search);
 
 }  // namespace waymark::internal
