@@ -113,14 +113,16 @@ struct MarkerDetectorOptions {
   // foam cubes and boxes, a quarter to one cell of paper to the face's edge), with a darker face,
   // a shadow or another tag right beyond: the paper, a pixel or two wide, is dark in the
   // threshold's mask, the border and what lies beyond make one blob that is no quad, and the
-  // marker is not found. true = such blobs (20..320 searched px across) are cut where the image
-  // shows a light ridge through them and where they touch only at a corner, and their pieces
-  // tried again, opened if need be. sim/marker_object_views (1280x720, seeds 1000..1039, varied
-  // conditions): 95 -> 106 of 188 tags (AprilTag 3 at decimate 1: about 53 %); clean, margins
-  // 0.25-0.5 cell (24 views from seed 7001): 59 -> 72 of 111 within 2 px. On other seeds a few
-  // found this way (5 of 139) have a corner 2..3.3 px off, where a side still runs partly along
-  // the paper's edge. Cost: the cut runs on most blobs of textured backgrounds that give no quad,
-  // +40 % instructions per frame on bench/markers' photo and varied frames. Default false.
+  // marker is not found. true = such blobs (20..320 searched px across, a fifth of their box dark
+  // or more) are cut where the image shows a light ridge through them and where they touch only
+  // at a corner, and their pieces tried again. sim/marker_object_views (1280x720, varied
+  // conditions, seeds 1000..1039): 95 -> 103 of 188 tags found (AprilTag 3 at decimate 1: about
+  // 53 %); clean, margins 0.25-0.5 cell, 24 views from seed 7001: 59 -> 68 of 111 within 2 px.
+  // On other seeds a few found this way (2 of 102 over 12 views from each of 8001, 9001, 10001)
+  // have a corner 2..3 px off, where a side still runs partly along the paper's edge. Cost: most
+  // blobs of a textured background that give no quad are cut too: +39 % instructions per frame
+  // over ten bench/markers frames with photo backgrounds, varied conditions and clean renders
+  // (quad search 72 -> 131 M). Default false.
   bool cut_blob_necks = false;
 
   void validate() const;

@@ -79,10 +79,10 @@ TEST(MarkerDetectorObjects, TagsWithAQuarterCellOfPaperToTheFaceEdge) {
 }
 
 // The same tags, over twice the views, with the border cut from what lies beyond the paper where
-// the image shows the paper as a light ridge (MarkerDetectorOptions::cut_blob_necks): 59 -> 69 of
-// 111 found within 2 px. On other seeds a few found this way have a corner 2..3.3 px off (5 of
-// 139 over 12 views from each of 7001, 8001, 9001, 10001), where a side still runs partly along
-// the paper's edge; none here.
+// the image shows the paper as a light ridge (MarkerDetectorOptions::cut_blob_necks): 59 -> 68 of
+// 111 found within 2 px. On other seeds a few found this way have a corner 2..3 px off (2 of 102
+// over 12 views from each of 8001, 9001, 10001), where a side still runs partly along the paper's
+// edge; none here.
 TEST(MarkerDetectorObjects, TagsWithAQuarterCellOfPaperCutFromTheFaceBeyond) {
   MarkerObjectViewSpec spec;
   spec.conditions = MarkerObjectViewSpec::Conditions::kClean;

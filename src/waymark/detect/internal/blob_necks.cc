@@ -78,12 +78,4 @@ cv::Mat cut_blob_at_necks(const cv::Mat& gray, const cv::Mat& mask, const Blob& 
   return own;
 }
 
-cv::Mat open_blob(const cv::Mat& mask, const Blob& blob, cv::Point& origin) {
-  origin = cv::Point(blob.min_x - 1, blob.min_y - 1);
-  cv::Mat own = own_pixels(mask, blob, origin);
-  cv::morphologyEx(own, own, cv::MORPH_OPEN,
-                   cv::getStructuringElement(cv::MORPH_RECT, cv::Size(3, 3)));
-  return own;
-}
-
 }  // namespace waymark::internal

@@ -22,10 +22,4 @@ namespace waymark::internal {
 cv::Mat cut_blob_at_necks(const cv::Mat& gray, const cv::Mat& mask, const Blob& blob,
                           cv::Point& origin);
 
-// The pixels of `blob` (a set component of `mask`) opened with a 3x3 square, framed as by
-// cut_blob_at_necks(): spurs and lines up to 2 px wide (what is left of a margin joined to a
-// border, or of an edge of what lay beyond it) are gone, while a border of cells 3 px wide keeps
-// its sides.
-cv::Mat open_blob(const cv::Mat& mask, const Blob& blob, cv::Point& origin);
-
 }  // namespace waymark::internal

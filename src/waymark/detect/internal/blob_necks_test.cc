@@ -16,7 +16,7 @@ std::vector<Blob> blobs_of(const cv::Mat& mask) {
   return segmentation.blobs();
 }
 
-// The number of set components of a mask as cut_blob_at_necks() or open_blob() gives it.
+// The number of set components of a mask as cut_blob_at_necks() gives it.
 int components(const cv::Mat& piece) {
   cv::Mat labels;
   return cv::connectedComponents(piece, labels, 8) - 1;  // less the background
@@ -79,19 +79,6 @@ TEST(BlobNecks, LeavesOutOtherBlobsInTheBox) {
   const cv::Mat cut = cut_blob_at_necks(gray, mask, ring, origin);
   EXPECT_EQ(cut.at<std::uint8_t>(cv::Point(20, 20) - origin), 0);
   EXPECT_EQ(components(cut), 1);
-}
-
-TEST(BlobNecks, OpeningDropsSpursAndKeepsTheSquare) {
-  cv::Mat mask = cv::Mat::zeros(40, 60, CV_8UC1);
-  cv::rectangle(mask, cv::Rect(5, 5, 25, 25), cv::Scalar(255), cv::FILLED);
-  cv::rectangle(mask, cv::Rect(30, 15, 25, 2), cv::Scalar(255), cv::FILLED);  // a 2 px spur
-  const std::vector<Blob> blobs = blobs_of(mask);
-  ASSERT_EQ(blobs.size(), 1u);
-  cv::Point origin;
-  const cv::Mat opened = open_blob(mask, blobs[0], origin);
-  EXPECT_EQ(cv::countNonZero(opened), 25 * 25);
-  EXPECT_EQ(opened.at<std::uint8_t>(cv::Point(5, 5) - origin), 255);
-  EXPECT_EQ(opened.at<std::uint8_t>(cv::Point(40, 15) - origin), 0);
 }
 
 }  // namespace

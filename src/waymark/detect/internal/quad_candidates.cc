@@ -266,31 +266,25 @@ std::optional<BlobQuad> blob_quad(const BlobSegmentation& segmentation, const Bl
 // Where the quads of one mask of the searched image go, and how the mask's pixels map to its.
 struct MaskPlacement {
   cv::Point origin;  // the searched image's pixel at the mask's (0, 0)
-  // What is done with a dark blob of marker size that gives no quad: the blobs of the dark mask
-  // are cut at their necks, and the pieces of a cut blob opened (blob_necks.h); each is tried
-  // again.
-  enum class Retry { kCutAtNecks, kOpen, kNone };
-  Retry retry = Retry::kCutAtNecks;
+  // Whether a dark blob of marker size that gives no quad is cut at its necks (blob_necks.h) and
+  // its pieces tried again.
+  bool cut_necks = false;
 };
 
 void append_quads(const cv::Mat& gray, const cv::Mat& mask, const QuadSearch& search,
                   const MaskPlacement& placement, std::vector<QuadCandidate>& candidates);
 
 // A dark blob of marker size that gave no quad may be a border joined through a narrow margin to
-// what lies beyond it (blob_necks.h): it is cut at its necks, or, a piece of a cut blob, opened,
-// and tried once more.
-void append_quads_of_retried_blob(const cv::Mat& gray, const cv::Mat& mask, const Blob& blob,
-                                  const QuadSearch& search, const MaskPlacement& placement,
-                                  std::vector<QuadCandidate>& candidates) {
-  MaskPlacement parts;
-  const bool cut = placement.retry == MaskPlacement::Retry::kCutAtNecks;
-  const cv::Mat retried =
-      cut ? cut_blob_at_necks(gray, mask, blob, parts.origin) : open_blob(mask, blob, parts.origin);
-  parts.origin += placement.origin;
-  parts.retry = cut ? MaskPlacement::Retry::kOpen : MaskPlacement::Retry::kNone;
+// what lies beyond it (blob_necks.h): its pieces once cut at its necks are tried once more.
+void append_quads_of_cut_blob(const cv::Mat& gray, const cv::Mat& mask, const Blob& blob,
+                              const QuadSearch& search, const MaskPlacement& placement,
+                              std::vector<QuadCandidate>& candidates) {
+  MaskPlacement pieces;
+  const cv::Mat cut = cut_blob_at_necks(gray, mask, blob, pieces.origin);
+  pieces.origin += placement.origin;
   QuadSearch dark_only = search;
   dark_only.want_light_inside = false;
-  append_quads(gray, retried, dark_only, parts, candidates);
+  append_quads(gray, cut, dark_only, pieces, candidates);
 }
 
 // The quads of the dark blobs of `mask` (and of its holes if the search wants them), placed in
@@ -314,11 +308,10 @@ void append_quads(const cv::Mat& gray, const cv::Mat& mask, const QuadSearch& se
     const std::optional<BlobQuad> quad =
         blob_quad(segmentation, blob, min_side, max_perimeter, contour, bridged, hull, hull_points);
     if (!quad) {
-      if (is_outer && placement.retry != MaskPlacement::Retry::kNone &&
-          std::min(box_width, box_height) >= kMinCutBoxPx &&
+      if (is_outer && placement.cut_necks && std::min(box_width, box_height) >= kMinCutBoxPx &&
           std::max(box_width, box_height) <= kMaxCutBoxPx &&
           blob.pixel_count >= kMinCutFill * box_width * box_height) {
-        append_quads_of_retried_blob(gray, mask, blob, search, placement, candidates);
+        append_quads_of_cut_blob(gray, mask, blob, search, placement, candidates);
       }
       continue;
     }
@@ -347,7 +340,7 @@ void append_quads(const cv::Mat& gray, const cv::Mat& mask, const QuadSearch& se
 std::vector<QuadCandidate> find_quad_candidates(const cv::Mat& gray, const QuadSearch& search) {
   std::vector<QuadCandidate> candidates;
   MaskPlacement whole;
-  if (!search.cut_blob_necks) whole.retry = MaskPlacement::Retry::kNone;
+  whole.cut_necks = search.cut_blob_necks;
   append_quads(gray, dark_mask(gray, search.min_contrast_grey), search, whole, candidates);
   return candidates;
 }

@@ -40,8 +40,7 @@ struct QuadSearch {
 // through one gap of at most an eighth of its length (a light occluder cutting a marker's black
 // ring) is fitted again with that detour bridged (QuadCandidate::gap_bridged). With
 // cut_blob_necks, a dark blob whose box is 20..320 px each way, a fifth or more of it dark, that
-// gives no quad is cut at its necks and its pieces tried (blob_necks.h), and a piece that gives no
-// quad is opened and tried once more.
+// gives no quad is cut at its necks and its pieces tried (blob_necks.h).
 std::vector<QuadCandidate> find_quad_candidates(const cv::Mat& gray, const QuadSearch& search);
 
 }  // namespace waymark::internal
