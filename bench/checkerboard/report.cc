@@ -64,6 +64,24 @@ CellStats compute_stats(const Cell& cell) {
   return stats;
 }
 
+namespace {
+
+// The median of peer ms / own ms over the board frames both found correctly (the cells of one
+// run hold the same frames in the same order); nullopt when there are none.
+std::optional<PairedRatio> paired_ratio(const Cell& own, const Cell& peer) {
+  std::vector<double> ratios;
+  for (std::size_t i = 0; i < own.frames.size() && i < peer.frames.size(); ++i) {
+    const FrameResult& a = own.frames[i];
+    const FrameResult& b = peer.frames[i];
+    if (!a.has_board || !a.found || !a.score.correct || !b.found || !b.score.correct) continue;
+    ratios.push_back(b.ms / a.ms);
+  }
+  if (ratios.empty()) return std::nullopt;
+  return PairedRatio{peer.method, static_cast<int>(ratios.size()), median(ratios)};
+}
+
+}  // namespace
+
 std::optional<SpeedRatio> speed_ratio(const std::vector<Cell>& cells, const std::string& method) {
   const auto own = std::find_if(cells.begin(), cells.end(),
                                 [&](const Cell& c) { return c.method == method && c.supported; });
@@ -83,10 +101,18 @@ std::optional<SpeedRatio> speed_ratio(const std::vector<Cell>& cells, const std:
       best_empty = s.ms_empty_median;
       ratio.fastest_peer_empty = c.method;
     }
+    if (const std::optional<PairedRatio> paired = paired_ratio(*own, c)) {
+      ratio.paired.push_back(*paired);
+    }
   }
   if (ratio.fastest_peer_board.empty()) return std::nullopt;
   ratio.ratio_board = best_board / own_stats.ms_board_median;
   ratio.ratio_empty = best_empty / own_stats.ms_empty_median;
+  for (const PairedRatio& p : ratio.paired) {
+    if (!ratio.closest_paired || p.median_ratio < ratio.closest_paired->median_ratio) {
+      ratio.closest_paired = p;
+    }
+  }
   return ratio;
 }
 
@@ -117,7 +143,14 @@ void print_markdown(std::ostream& out, const std::vector<Cell>& cells,
     out << "\n"
         << ratio_method << " speed: " << fixed(r->ratio_board, 1)
         << "x the fastest peer with a board (" << r->fastest_peer_board << "), "
-        << fixed(r->ratio_empty, 1) << "x without a board (" << r->fastest_peer_empty << ")\n";
+        << fixed(r->ratio_empty, 1) << "x without a board (" << r->fastest_peer_empty << "); ";
+    if (const std::optional<PairedRatio>& closest = r->closest_paired) {
+      out << "paired, on the frames both find: " << fixed(closest->median_ratio, 1)
+          << "x the peer closest in speed (" << closest->peer << ", median over " << closest->frames
+          << " frames)\n";
+    } else {
+      out << "paired: no frame where a peer and " << ratio_method << " both found the board\n";
+    }
   }
   out << "\n";
 }
@@ -177,6 +210,15 @@ nlohmann::json cells_to_json(const std::vector<Cell>& cells, const std::string& 
                                           {"with_board_peer", r->fastest_peer_board},
                                           {"without_board", r->ratio_empty},
                                           {"without_board_peer", r->fastest_peer_empty}};
+      nlohmann::json paired = nlohmann::json::object();
+      for (const PairedRatio& p : r->paired) {
+        paired[p.peer] = {{"frames", p.frames}, {"median_ratio", p.median_ratio}};
+      }
+      const std::optional<PairedRatio>& closest = r->closest_paired;
+      j["speed_ratio_paired"] = {
+          {"per_peer", std::move(paired)},
+          {"smallest_median_ratio", closest ? nlohmann::json(closest->median_ratio) : nullptr},
+          {"smallest_median_ratio_peer", closest ? nlohmann::json(closest->peer) : nullptr}};
     }
   }
   return out;

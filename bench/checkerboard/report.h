@@ -35,13 +35,30 @@ struct CellStats {
 
 CellStats compute_stats(const Cell& cell);
 
+// How many times faster a method is than one peer on the frames where both return the correct
+// board: the median over those frames of each frame's ratio (peer ms / method ms). Unlike the
+// ratio of the medians over all frames with a board, it is not flattered by a peer's slow
+// failures.
+struct PairedRatio {
+  std::string peer;
+  int frames = 0;           // frames that both found correctly
+  double median_ratio = 0;  // > 1: the method is faster
+};
+
 // How many times faster `method` is than the fastest other supported method of the same set,
-// with and without a board (> 1: faster). nullopt when the method or no peer ran.
+// with and without a board (> 1: faster), and per peer on the frames both find. nullopt when the
+// method or no peer ran.
 struct SpeedRatio {
   std::string fastest_peer_board;
   double ratio_board = 0;
   std::string fastest_peer_empty;
   double ratio_empty = 0;
+  // One per peer that found at least one board correctly where the method did too, in the
+  // order of the cells.
+  std::vector<PairedRatio> paired;
+  // The entry of paired with the smallest median: the speed-up over the peer that comes closest
+  // on the frames both find. nullopt when no peer shares a correct frame.
+  std::optional<PairedRatio> closest_paired;
 };
 std::optional<SpeedRatio> speed_ratio(const std::vector<Cell>& cells, const std::string& method);
 
