@@ -76,6 +76,7 @@ std::optional<std::vector<Eigen::Vector2d>> refine_lattice(
     initial.push_back(scale * p + Eigen::Vector2d::Constant(0.5 * (scale - 1)));
   }
   std::vector<Eigen::Vector2d> refined(initial.size());
+  internal::CornerRefiner refiner;
   for (int j = 0; j < lattice.height; ++j) {
     for (int i = 0; i < lattice.width; ++i) {
       const int k = j * lattice.width + i;
@@ -83,7 +84,7 @@ std::optional<std::vector<Eigen::Vector2d>> refine_lattice(
       internal::CornerRefinementOptions refinement;
       refinement.half_window_px =
           std::clamp(static_cast<int>(0.4 * spacing), 2, options.max_refinement_half_window_px);
-      const auto corner = internal::refine_corner(image, initial[k], refinement);
+      const auto corner = refiner.refine(image, initial[k], refinement);
       if (!corner) return std::nullopt;
       if (lattice.predicted[k] &&
           !internal::classify_x_junction(image, *corner, full_resolution_ring_px(spacing),

@@ -4,7 +4,7 @@
 #include <array>
 #include <cmath>
 #include <cstdint>
-#include <memory>
+#include <cstring>
 #include <vector>
 
 #include <Eigen/Dense>
@@ -15,40 +15,30 @@ namespace waymark::internal {
 
 namespace {
 
-// What the fit sums over the window, per pixel, with positions r relative to the patch's
-// centre. Every iteration sums the same products with new weights, so they are computed once
-// per patch, 16 floats per pixel: a weighted sum is two AVX (four SSE) multiply-adds a pixel.
-enum Product {
-  kOne,   // 1
-  kGx,    // gx
-  kGy,    // gy
-  kRx,    // rx
-  kRy,    // ry
-  kGxGx,  // gx gx
-  kGxGy,  // gx gy
-  kGyGy,  // gy gy
-  kGxGr,  // gx (g . r)
-  kGyGr,  // gy (g . r)
-  kGxRx,  // gx rx
-  kGxRy,  // gx ry
-  kGyRx,  // gy rx
-  kGyRy,  // gy ry
-  kProducts
-};
-// The products of one pixel as two 8-float vectors (GCC/Clang vector extension; without AVX the
-// compiler splits each into two SSE vectors), so the weighted sums run across the products of a
-// pixel rather than across pixels.
+// Eight floats (GCC/Clang vector extension; without AVX the compiler splits each into two SSE
+// vectors): the window's sums run across eight pixels of a row at a time.
 typedef float Vector8 __attribute__((vector_size(32)));
-struct Lanes {
-  Vector8 low, high;  // not initialised: the patch writes every lane of every pixel
-  float operator[](int i) const { return i < 8 ? low[i] : high[i - 8]; }
-};
-static_assert(kProducts <= 16);
+constexpr int kLanes = 8;
+constexpr Vector8 kLaneIndex = {0, 1, 2, 3, 4, 5, 6, 7};
 
-// Sobel gradients of a square patch and their products, computed once and shared by the
-// iterations (only the weights move with the estimate).
+float horizontal_sum(const Vector8& v) {
+  float sum = 0;
+  for (int i = 0; i < kLanes; ++i) sum += v[i];
+  return sum;
+}
+
+// Sobel gradients of a square patch, computed once and shared by the iterations (only the
+// weights move with the estimate). The patch's pixels and a one-pixel border are copied into
+// rows of one pitch, so that one branch-free loop over the whole copy (which the compiler runs
+// on many pixels at once) gives every gradient: a loop per row would spend most of its time on
+// the last few pixels of each. The border columns get gradients that wrap from row to row; no
+// window uses them.
 class GradientPatch {
  public:
+  // The buffers are the caller's, reused from patch to patch.
+  GradientPatch(std::vector<std::uint8_t>* grey, std::vector<float>* gradients)
+      : grey_(grey), gradients_(gradients) {}
+
   // Covers pixels within `radius` of (cx, cy), clipped to where Sobel is defined.
   WAYMARK_SIMD_CLONES void fill(const GrayImageView& image, int cx, int cy, int radius) {
     cx_ = cx;
@@ -57,63 +47,119 @@ class GradientPatch {
     y0_ = std::max(1, cy - radius);
     x1_ = std::min(image.width - 2, cx + radius);
     y1_ = std::min(image.height - 2, cy + radius);
-    stride_ = std::max(0, x1_ - x0_ + 1);
-    const std::size_t size = static_cast<std::size_t>(stride_) * std::max(0, y1_ - y0_ + 1);
-    if (size > capacity_) {
-      products_.reset(new Lanes[size]);
-      capacity_ = size;
+    pitch_ = std::max(0, x1_ - x0_ + 1) + 2;
+    const std::size_t rows = static_cast<std::size_t>(std::max(0, y1_ - y0_ + 1)) + 2;
+    const std::size_t size = rows * pitch_;
+    if (grey_->size() < size) grey_->resize(size);
+    // kLanes spare floats: a row's last vector may reach past the patch (with zero weight).
+    if (gradients_->size() < 2 * (size + kLanes)) gradients_->resize(2 * (size + kLanes));
+    for (int y = y0_ - 1; y <= y1_ + 1; ++y) {
+      std::memcpy(grey_->data() + (y - y0_ + 1) * pitch_, image.row(y) + x0_ - 1, pitch_);
     }
-    for (int y = y0_; y <= y1_; ++y) {
-      const std::uint8_t* up = image.row(y - 1);
-      const std::uint8_t* mid = image.row(y);
-      const std::uint8_t* down = image.row(y + 1);
-      const std::size_t row = static_cast<std::size_t>(y - y0_) * stride_;
-      const float ry = static_cast<float>(y - cy);
-      for (int x = x0_; x <= x1_; ++x) {
-        const float gx = static_cast<float>((up[x + 1] + 2 * mid[x + 1] + down[x + 1]) -
-                                            (up[x - 1] + 2 * mid[x - 1] + down[x - 1]));
-        const float gy = static_cast<float>((down[x - 1] + 2 * down[x] + down[x + 1]) -
-                                            (up[x - 1] + 2 * up[x] + up[x + 1]));
-        const float rx = static_cast<float>(x - cx);
-        const float gr = gx * rx + gy * ry;
-        // In the order of enum Product.
-        Lanes& p = products_[row + static_cast<std::size_t>(x - x0_)];
-        p.low = Vector8{1, gx, gy, rx, ry, gx * gx, gx * gy, gy * gy};
-        p.high = Vector8{gx * gr, gy * gr, gx * rx, gx * ry, gy * rx, gy * ry, 0, 0};
-      }
-    }
+    gy_ = gradients_->data() + size + kLanes;
+    sobel(grey_->data(), static_cast<int>(size), gradients_->data(), gy_);
   }
   bool covers(int x0, int y0, int x1, int y1) const {
     return x0 >= x0_ && y0 >= y0_ && x1 <= x1_ && y1 <= y1_;
   }
-  // Adds weight_x[x - x_first] * weight_y * products over x in [x_first, x_last] of row y to
-  // `sums`.
-  void accumulate_row(int y, int x_first, int x_last, const float* weight_x, float weight_y,
-                      Lanes* sums) const {
-    const std::size_t begin =
-        static_cast<std::size_t>(y - y0_) * stride_ + static_cast<std::size_t>(x_first - x0_);
-    weighted_sum(products_.get() + begin, weight_x, weight_y, x_last - x_first + 1, sums);
-  }
+  // The gradients of pixel x onwards in row y.
+  const float* gx_row(int y, int x) const { return gradients_->data() + index(x, y); }
+  const float* gy_row(int y, int x) const { return gy_ + index(x, y); }
   int centre_x() const { return cx_; }
   int centre_y() const { return cy_; }
 
  private:
-  WAYMARK_SIMD_CLONES static void weighted_sum(const Lanes* products, const float* weight_x,
-                                               float weight_y, int count, Lanes* sums) {
-    Vector8 low{}, high{};
-    for (int i = 0; i < count; ++i) {
-      low += weight_x[i] * products[i].low;
-      high += weight_x[i] * products[i].high;
+  std::size_t index(int x, int y) const {
+    return static_cast<std::size_t>(y - y0_ + 1) * pitch_ + (x - x0_ + 1);
+  }
+  // gx and gy of every copied pixel that has both vertical neighbours in the copy.
+  void sobel(const std::uint8_t* __restrict grey, int size, float* __restrict gx,
+             float* __restrict gy) const {
+    const int p = pitch_;
+    for (int i = p + 1; i < size - p - 1; ++i) {
+      const int up_left = grey[i - p - 1], up = grey[i - p], up_right = grey[i - p + 1];
+      const int down_left = grey[i + p - 1], down = grey[i + p], down_right = grey[i + p + 1];
+      gx[i] = static_cast<float>((up_right + 2 * grey[i + 1] + down_right) -
+                                 (up_left + 2 * grey[i - 1] + down_left));
+      gy[i] =
+          static_cast<float>((down_left + 2 * down + down_right) - (up_left + 2 * up + up_right));
     }
-    sums->low += weight_y * low;
-    sums->high += weight_y * high;
   }
 
+  std::vector<std::uint8_t>* grey_;
+  std::vector<float>* gradients_;  // gx, kLanes spare floats, gy, kLanes spare floats
+  float* gy_ = nullptr;
   int cx_ = 0, cy_ = 0;
-  int x0_ = 0, y0_ = 0, x1_ = -1, y1_ = -1, stride_ = 0;
-  std::unique_ptr<Lanes[]> products_;  // stride_ x rows, uninitialised beyond what fill() wrote
-  std::size_t capacity_ = 0;
+  int x0_ = 0, y0_ = 0, x1_ = -1, y1_ = -1, pitch_ = 0;
 };
+
+// The fit's weighted sums over the window (weights v, gradients g, positions r relative to the
+// patch's centre), each as eight partial sums.
+struct WindowSums {
+  Vector8 one{}, rx{}, ry{};          // sum v, sum v rx, sum v ry
+  Vector8 gx{}, gy{};                 // sum v g
+  Vector8 gx_rx{}, gx_ry{};           // sum v gx r
+  Vector8 gy_rx{}, gy_ry{};           // sum v gy r
+  Vector8 gx_gx{}, gx_gy{}, gy_gy{};  // sum v g g^T
+  Vector8 gx_gr{}, gy_gr{};           // sum v g (g . r)
+};
+
+// The largest width (and height) of a window.
+constexpr int kMaxWindowSpan = 2 * kMaxRefinementHalfWindowPx + 1;
+
+// The window of one iteration: rows [y0, y1], row y spanning pixels [first_x[y - y0],
+// last_x[y - y0]] (none when first > last); pixel (x, y) weighs weight_x[x - x0] * weight_y[y -
+// y0].
+struct Window {
+  int x0, y0, y1;
+  const int* first_x;
+  const int* last_x;
+  const float* weight_x;  // kLanes spare entries after the window's last column
+  const float* weight_y;
+};
+
+// The sums over the window, eight pixels of a row at a time; lanes past a row's end get zero
+// weight.
+WAYMARK_SIMD_CLONES WindowSums sum_window(const GradientPatch& patch, const Window& window) {
+  WindowSums s;
+  for (int y = window.y0; y <= window.y1; ++y) {
+    const int xa = window.first_x[y - window.y0], xb = window.last_x[y - window.y0];
+    const float* gx_row = patch.gx_row(y, xa);
+    const float* gy_row = patch.gy_row(y, xa);
+    const float* weight_x = window.weight_x + (xa - window.x0);
+    const float weight_y = window.weight_y[y - window.y0];
+    const float last = static_cast<float>(xb - xa);
+    const float ry = static_cast<float>(y - patch.centre_y());
+    const float rx_first = static_cast<float>(xa - patch.centre_x());
+    for (int i = 0; i <= xb - xa; i += kLanes) {
+      Vector8 gx, gy, weight;
+      __builtin_memcpy(&gx, gx_row + i, sizeof gx);
+      __builtin_memcpy(&gy, gy_row + i, sizeof gy);
+      __builtin_memcpy(&weight, weight_x + i, sizeof weight);
+      const Vector8 lane = kLaneIndex + static_cast<float>(i);
+      const Vector8 v = lane <= last ? weight * weight_y : Vector8{};
+      const Vector8 rx = lane + rx_first;
+      const Vector8 v_rx = v * rx, v_ry = v * ry;
+      s.one += v;
+      s.rx += v_rx;
+      s.ry += v_ry;
+      s.gx += v * gx;
+      s.gy += v * gy;
+      s.gx_rx += v_rx * gx;
+      s.gx_ry += v_ry * gx;
+      s.gy_rx += v_rx * gy;
+      s.gy_ry += v_ry * gy;
+      const Vector8 gxx = gx * gx, gxy = gx * gy, gyy = gy * gy;
+      s.gx_gx += v * gxx;
+      s.gx_gy += v * gxy;
+      s.gy_gy += v * gyy;
+      // g (g . r) = (gx gx rx + gx gy ry, gx gy rx + gy gy ry)
+      s.gx_gr += v_rx * gxx + v_ry * gxy;
+      s.gy_gr += v_rx * gxy + v_ry * gyy;
+    }
+  }
+  return s;
+}
 
 // out[i] = exp(-(first + i - centre)^2 * inv_two_sigma2) for i in [0, count), by the recurrence
 // of consecutive ratios (three exponentials in all instead of `count`).
@@ -133,48 +179,65 @@ void gaussian_weights(int first, int count, double centre, double inv_two_sigma2
 
 }  // namespace
 
-std::optional<Eigen::Vector2d> refine_corner(const GrayImageView& image,
-                                             const Eigen::Vector2d& initial_px,
-                                             const CornerRefinementOptions& options) {
+std::optional<Eigen::Vector2d> CornerRefiner::refine(const GrayImageView& image,
+                                                     const Eigen::Vector2d& initial_px,
+                                                     const CornerRefinementOptions& options) {
   const int w = std::clamp(options.half_window_px, 1, kMaxRefinementHalfWindowPx);
   // Gaussian weights with sigma = w/2 fall to e^-2 at the window's edge, so the window's square
   // cut-off barely matters and the estimate stays symmetric about the current corner.
   const double inv_two_sigma2 = 1.0 / (2.0 * (0.5 * w) * (0.5 * w));
+  // A round window: its corners would add little weight (e^-4) but a quarter of the work.
+  // half_row[d] is the half-width of the window's row d rows from its centre.
+  std::array<int, kMaxRefinementHalfWindowPx + 1> half_row;
+  for (int d = 0; d <= w; ++d) {
+    half_row[d] = static_cast<int>(std::sqrt((w + 0.5) * (w + 0.5) - d * d));
+  }
+  // The window's centre (a pixel) follows the estimate once it is this far away in x or y.
+  constexpr double kKeepWindowPx = 0.6;
+  int cx = 0, cy = 0;
   // Room for the estimate to move before the gradients must be recomputed: the estimate from the
   // coarse level is within about a pixel, and a patch pixel costs more than a window pixel.
   constexpr int kPatchMarginPx = 2;
-  GradientPatch patch;
+  GradientPatch patch(&grey_, &gradients_);
   Eigen::Vector2d corner = initial_px;
   for (int iteration = 0; iteration < options.max_iterations; ++iteration) {
-    const int cx = static_cast<int>(std::lround(corner.x()));
-    const int cy = static_cast<int>(std::lround(corner.y()));
+    // The window is centred on the pixel nearest the estimate, except that an estimate near a
+    // half pixel keeps its window: otherwise it can flip between the two windows for ever (an
+    // eighth of the corners did, taking every iteration and ending 0.03 px off either's fit).
+    if (iteration == 0 ||
+        (corner - Eigen::Vector2d(cx, cy)).cwiseAbs().maxCoeff() > kKeepWindowPx) {
+      cx = static_cast<int>(std::lround(corner.x()));
+      cy = static_cast<int>(std::lround(corner.y()));
+    }
     // Sobel needs one pixel on each side.
     const int x0 = std::max(1, cx - w), x1 = std::min(image.width - 2, cx + w);
     const int y0 = std::max(1, cy - w), y1 = std::min(image.height - 2, cy + w);
     if (x0 >= x1 || y0 >= y1) return std::nullopt;
     if (!patch.covers(x0, y0, x1, y1)) patch.fill(image, cx, cy, w + kPatchMarginPx);
-    // The Gaussian is separable: a row and a column of weights instead of (2w+1)^2.
-    std::array<float, 2 * kMaxRefinementHalfWindowPx + 1> weight_x, weight_y;
+    std::array<int, kMaxWindowSpan> first_x, last_x;
+    for (int y = y0; y <= y1; ++y) {
+      first_x[y - y0] = std::max(x0, cx - half_row[std::abs(y - cy)]);
+      last_x[y - y0] = std::min(x1, cx + half_row[std::abs(y - cy)]);
+    }
+    // The Gaussian is separable: a row and a column of weights instead of (2w+1)^2. weight_x
+    // has kLanes spare entries for the last vector of a row.
+    std::array<float, kMaxWindowSpan + kLanes> weight_x{};
+    std::array<float, kMaxWindowSpan> weight_y;
     gaussian_weights(x0, x1 - x0 + 1, corner.x(), inv_two_sigma2, weight_x.data());
     gaussian_weights(y0, y1 - y0 + 1, corner.y(), inv_two_sigma2, weight_y.data());
-    // Sums over the window, positions relative to the patch's centre.
-    Lanes sums{Vector8{}, Vector8{}};
-    for (int y = y0; y <= y1; ++y) {
-      const double ry = y - cy;
-      // A round window: its corners would add little weight (e^-4) but a quarter of the work.
-      const int half_row =
-          static_cast<int>(std::sqrt(std::max(0.0, (w + 0.5) * (w + 0.5) - ry * ry)));
-      const int xa = std::max(x0, cx - half_row), xb = std::min(x1, cx + half_row);
-      if (xa <= xb) patch.accumulate_row(y, xa, xb, &weight_x[xa - x0], weight_y[y - y0], &sums);
-    }
-    const double weight_sum = sums[kOne];
-    const Eigen::Vector2d gradient_sum(sums[kGx], sums[kGy]);  // sum w g
-    const Eigen::Vector2d position_sum(sums[kRx], sums[kRy]);  // sum w r
-    Eigen::Matrix2d normal;                                    // sum w g g^T
-    normal << sums[kGxGx], sums[kGxGy], sums[kGxGy], sums[kGyGy];
-    Eigen::Vector2d rhs(sums[kGxGr], sums[kGyGr]);  // sum w g g^T r
-    Eigen::Matrix2d gradient_position;              // sum w g r^T
-    gradient_position << sums[kGxRx], sums[kGxRy], sums[kGyRx], sums[kGyRy];
+    const WindowSums lanes = sum_window(
+        patch, {x0, y0, y1, first_x.data(), last_x.data(), weight_x.data(), weight_y.data()});
+    const double weight_sum = horizontal_sum(lanes.one);
+    const Eigen::Vector2d gradient_sum(horizontal_sum(lanes.gx), horizontal_sum(lanes.gy));
+    const Eigen::Vector2d position_sum(horizontal_sum(lanes.rx), horizontal_sum(lanes.ry));
+    Eigen::Matrix2d normal;  // sum w g g^T
+    const double gx_gy = horizontal_sum(lanes.gx_gy);
+    normal << horizontal_sum(lanes.gx_gx), gx_gy, gx_gy, horizontal_sum(lanes.gy_gy);
+    // sum w g g^T r
+    Eigen::Vector2d rhs(horizontal_sum(lanes.gx_gr), horizontal_sum(lanes.gy_gr));
+    Eigen::Matrix2d gradient_position;  // sum w g r^T
+    gradient_position << horizontal_sum(lanes.gx_rx), horizontal_sum(lanes.gx_ry),
+        horizontal_sum(lanes.gy_rx), horizontal_sum(lanes.gy_ry);
     // A junction's own gradients cancel over a window centred on it (the pattern is
     // point-symmetric), so their weighted mean is what uneven lighting (a gradient, a hot spot)
     // adds; fitting g - mean instead of g removes its pull on the corner:

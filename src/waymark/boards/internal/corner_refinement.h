@@ -11,7 +11,9 @@
 // For the same reason the junction's own gradients average to zero over the window, so their
 // weighted mean is uneven lighting (a gradient, a hot spot) and is subtracted before the fit.
 
+#include <cstdint>
 #include <optional>
+#include <vector>
 
 #include <Eigen/Core>
 
@@ -28,10 +30,20 @@ struct CornerRefinementOptions {
   double convergence_px = 0.01;  // stop when an iteration moves the estimate less than this
 };
 
-// The refined corner, or nullopt when the fit is degenerate (no two edge directions) or the
-// estimate leaves the window it started in.
-std::optional<Eigen::Vector2d> refine_corner(const GrayImageView& image,
-                                             const Eigen::Vector2d& initial_px,
-                                             const CornerRefinementOptions& options);
+// Refines corners one after another, reusing its buffers (a board's corners need
+// patches of about the same size). Not thread-safe: one per thread.
+class CornerRefiner {
+ public:
+  // The refined corner, or nullopt when the fit is degenerate (no two edge directions) or the
+  // estimate leaves the window it started in.
+  std::optional<Eigen::Vector2d> refine(const GrayImageView& image,
+                                        const Eigen::Vector2d& initial_px,
+                                        const CornerRefinementOptions& options);
+
+ private:
+  // The current patch: its pixels and their gradients.
+  std::vector<std::uint8_t> grey_;
+  std::vector<float> gradients_;
+};
 
 }  // namespace waymark::internal
