@@ -47,6 +47,15 @@ WAYMARK_SIMD_CLONES void flag_maxima(const float* here, const float* above, cons
   }
 }
 
+// Where the parabola through (-1, before), (0, peak), (1, after) peaks, in [-0.5, 0.5]: the
+// sub-pixel saddle point along one axis. It starts the full-resolution refinement a fraction of
+// a pixel from the corner instead of up to a level pixel, which saves it an iteration.
+double peak_offset(float before, float peak, float after) {
+  const double curvature = static_cast<double>(before) - 2.0 * peak + after;
+  if (!(curvature < 0)) return 0;  // a plateau
+  return std::clamp(0.5 * (before - after) / curvature, -0.5, 0.5);
+}
+
 }  // namespace
 
 std::vector<SaddleCandidate> find_saddle_candidates(const GrayImageView& smoothed,
@@ -56,6 +65,7 @@ std::vector<SaddleCandidate> find_saddle_candidates(const GrayImageView& smoothe
   struct Maximum {
     int x, y;
     float response;
+    Eigen::Vector2d position_px;  // sub-pixel
   };
   std::vector<Maximum> maxima;
   const int border = std::max(kStep + 1, static_cast<int>(std::ceil(ring_radius_px)) + 1);
@@ -95,7 +105,10 @@ std::vector<SaddleCandidate> find_saddle_candidates(const GrayImageView& smoothe
       for (int k = x; k < std::min(x + 8, width - border); ++k) {
         // One pixel per plateau: skip a maximum right next to the previous one.
         if (!flags[k] || k == last_x + 1) continue;
-        maxima.push_back({k, y, here[k]});
+        const Eigen::Vector2d offset(
+            peak_offset(here[k - 1], here[k], here[k + 1]),
+            peak_offset(response_of(y - 1)[k], here[k], response_of(y + 1)[k]));
+        maxima.push_back({k, y, here[k], Eigen::Vector2d(k, y) + offset});
         last_x = k;
       }
     }
@@ -114,7 +127,7 @@ std::vector<SaddleCandidate> find_saddle_candidates(const GrayImageView& smoothe
     const std::uint8_t* centre = smoothed.row(m.y) + m.x;
     ring.sample(centre, &samples);
     if (auto junction = classify_ring(samples, *centre, min_contrast)) {
-      candidates.push_back({Eigen::Vector2d(m.x, m.y), *junction});
+      candidates.push_back({m.position_px, *junction});
     }
   }
   std::sort(candidates.begin(), candidates.end(),

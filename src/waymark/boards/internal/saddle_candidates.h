@@ -19,7 +19,8 @@
 namespace waymark::internal {
 
 struct SaddleCandidate {
-  Eigen::Vector2d position_px;  // in the level's pixels
+  // In the level's pixels: the response's peak, to a fraction of a pixel.
+  Eigen::Vector2d position_px;
   XJunction junction;
 };
 
