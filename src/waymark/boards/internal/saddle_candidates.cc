@@ -122,11 +122,8 @@ std::vector<SaddleCandidate> find_saddle_candidates(const GrayImageView& smoothe
     maxima.resize(tested);
   }
   const IntegerRing ring(ring_radius_px, smoothed.stride_bytes);
-  RingSamples samples;
   for (const Maximum& m : maxima) {
-    const std::uint8_t* centre = smoothed.row(m.y) + m.x;
-    ring.sample(centre, &samples);
-    if (auto junction = classify_ring(samples, *centre, min_contrast)) {
+    if (auto junction = ring.classify(smoothed.row(m.y) + m.x, min_contrast)) {
       candidates.push_back({m.position_px, *junction});
     }
   }

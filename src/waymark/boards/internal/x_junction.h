@@ -10,6 +10,7 @@
 
 #include <array>
 #include <cstddef>
+#include <cstdint>
 #include <optional>
 
 #include <Eigen/Core>
@@ -41,17 +42,22 @@ class IntegerRing {
  public:
   // For images whose rows are `stride_bytes` apart.
   IntegerRing(double radius_px, std::ptrdiff_t stride_bytes);
-  // The ring around pixel `centre`, which must lie at least radius + 1 pixels inside the image.
-  void sample(const std::uint8_t* centre, RingSamples* samples) const;
+  // classify_ring on the ring around pixel `centre`, which must lie at least radius + 1 pixels
+  // inside the image: the same answer, but the transition count that rejects most candidates
+  // is taken on the integer samples, before any floating point.
+  std::optional<XJunction> classify(const std::uint8_t* centre, double min_contrast) const;
 
  private:
+  // Sixteen 16-bit lanes, one per tap (GCC/Clang vector extension): a tap's weighted sum is at
+  // most 255 * kWeightOne, so every lane's arithmetic stays exact.
+  typedef std::uint16_t Lanes __attribute__((vector_size(2 * kRingSamples)));
   static constexpr int kWeightOne = 256;
-  struct Tap {
-    std::ptrdiff_t offset = 0;  // of the top-left pixel of the 2x2 neighbourhood from the centre
-    int w00 = 0, w01 = 0, w10 = 0, w11 = 0;  // bilinear weights, summing to kWeightOne
-  };
-  std::array<Tap, kRingSamples> taps_;
-  std::ptrdiff_t stride_bytes_;
+  // Offsets of the top-left and the bottom-left pixel of each tap's 2x2 neighbourhood from the
+  // centre.
+  std::array<std::ptrdiff_t, kRingSamples> top_offsets_, bottom_offsets_;
+  // Bilinear weights of the four pixels (top-left, top-right, bottom-left, bottom-right), summing
+  // to kWeightOne in every lane.
+  Lanes w00_, w01_, w10_, w11_;
 };
 
 // Samples 16 points on a circle of `radius_px` around `centre`; nullopt unless they form an
