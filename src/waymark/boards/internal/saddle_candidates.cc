@@ -1,6 +1,7 @@
 #include <waymark/boards/internal/saddle_candidates.h>
 
 #include <algorithm>
+#include <bit>
 #include <cmath>
 #include <cstdint>
 #include <cstring>
@@ -65,7 +66,7 @@ std::vector<SaddleCandidate> find_saddle_candidates(const GrayImageView& smoothe
   struct Maximum {
     int x, y;
     float response;
-    Eigen::Vector2d position_px;  // sub-pixel
+    float left, right, above, below;  // the neighbours' responses, for the sub-pixel peak
   };
   std::vector<Maximum> maxima;
   const int border = std::max(kStep + 1, static_cast<int>(std::ceil(ring_radius_px)) + 1);
@@ -99,16 +100,15 @@ std::vector<SaddleCandidate> find_saddle_candidates(const GrayImageView& smoothe
                 width - border, flags.data());
     int last_x = -2;
     for (int x = border; x < width - border; x += 8) {
+      // Eight flags at a time (flags past the row's end stay 0), one set bit per maximum.
       std::uint64_t block;
       std::memcpy(&block, flags.data() + x, sizeof block);
-      if (block == 0) continue;
-      for (int k = x; k < std::min(x + 8, width - border); ++k) {
+      for (; block != 0; block &= block - 1) {
+        const int k = x + std::countr_zero(block) / 8;
         // One pixel per plateau: skip a maximum right next to the previous one.
-        if (!flags[k] || k == last_x + 1) continue;
-        const Eigen::Vector2d offset(
-            peak_offset(here[k - 1], here[k], here[k + 1]),
-            peak_offset(response_of(y - 1)[k], here[k], response_of(y + 1)[k]));
-        maxima.push_back({k, y, here[k], Eigen::Vector2d(k, y) + offset});
+        if (k == last_x + 1) continue;
+        maxima.push_back({k, y, here[k], here[k - 1], here[k + 1], response_of(y - 1)[k],
+                          response_of(y + 1)[k]});
         last_x = k;
       }
     }
@@ -124,7 +124,9 @@ std::vector<SaddleCandidate> find_saddle_candidates(const GrayImageView& smoothe
   const IntegerRing ring(ring_radius_px, smoothed.stride_bytes);
   for (const Maximum& m : maxima) {
     if (auto junction = ring.classify(smoothed.row(m.y) + m.x, min_contrast)) {
-      candidates.push_back({m.position_px, *junction});
+      const Eigen::Vector2d offset(peak_offset(m.left, m.response, m.right),
+                                   peak_offset(m.above, m.response, m.below));
+      candidates.push_back({Eigen::Vector2d(m.x, m.y) + offset, *junction});
     }
   }
   std::sort(candidates.begin(), candidates.end(),
