@@ -161,21 +161,32 @@ WAYMARK_SIMD_CLONES WindowSums sum_window(const GradientPatch& patch, const Wind
   return s;
 }
 
-// out[i] = exp(-(first + i - centre)^2 * inv_two_sigma2) for i in [0, count), by the recurrence
-// of consecutive ratios (three exponentials in all instead of `count`).
-void gaussian_weights(int first, int count, double centre, double inv_two_sigma2, float* out) {
-  const double d = first - centre;
-  double weight = std::exp(-d * d * inv_two_sigma2);
-  // weight(k + 1) / weight(k) = exp(-(2 (k - centre) + 1) inv_two_sigma2), itself multiplied by
-  // exp(-2 inv_two_sigma2) at every step.
-  double ratio = std::exp(-(2 * d + 1) * inv_two_sigma2);
-  const double ratio_step = std::exp(-2 * inv_two_sigma2);
-  for (int i = 0; i < count; ++i) {
-    out[i] = static_cast<float>(weight);
-    weight *= ratio;
-    ratio *= ratio_step;
+// Gaussian weights exp(-d^2 / (2 sigma^2)) computed from consecutive ratios, since each weight
+// is the one before times a ratio that itself shrinks by a constant factor: two exponentials
+// per window axis and iteration, and one per corner, instead of one per pixel.
+class GaussianWeights {
+ public:
+  explicit GaussianWeights(double inv_two_sigma2)
+      : inv_two_sigma2_(inv_two_sigma2), ratio_step_(std::exp(-2 * inv_two_sigma2)) {}
+
+  // out[i] = exp(-(first + i - centre)^2 * inv_two_sigma2) for i in [0, count).
+  void fill(int first, int count, double centre, float* out) const {
+    const double d = first - centre;
+    double weight = std::exp(-d * d * inv_two_sigma2_);
+    // weight(k + 1) / weight(k) = exp(-(2 (k - centre) + 1) inv_two_sigma2), itself multiplied
+    // by exp(-2 inv_two_sigma2) at every step.
+    double ratio = std::exp(-(2 * d + 1) * inv_two_sigma2_);
+    for (int i = 0; i < count; ++i) {
+      out[i] = static_cast<float>(weight);
+      weight *= ratio;
+      ratio *= ratio_step_;
+    }
   }
-}
+
+ private:
+  double inv_two_sigma2_;
+  double ratio_step_;
+};
 
 }  // namespace
 
@@ -185,7 +196,7 @@ std::optional<Eigen::Vector2d> CornerRefiner::refine(const GrayImageView& image,
   const int w = std::clamp(options.half_window_px, 1, kMaxRefinementHalfWindowPx);
   // Gaussian weights with sigma = w/2 fall to e^-2 at the window's edge, so the window's square
   // cut-off barely matters and the estimate stays symmetric about the current corner.
-  const double inv_two_sigma2 = 1.0 / (2.0 * (0.5 * w) * (0.5 * w));
+  const GaussianWeights gaussian(1.0 / (2.0 * (0.5 * w) * (0.5 * w)));
   // A round window: its corners would add little weight (e^-4) but a quarter of the work.
   // half_row[d] is the half-width of the window's row d rows from its centre.
   std::array<int, kMaxRefinementHalfWindowPx + 1> half_row;
@@ -223,8 +234,8 @@ std::optional<Eigen::Vector2d> CornerRefiner::refine(const GrayImageView& image,
     // has kLanes spare entries for the last vector of a row.
     std::array<float, kMaxWindowSpan + kLanes> weight_x{};
     std::array<float, kMaxWindowSpan> weight_y;
-    gaussian_weights(x0, x1 - x0 + 1, corner.x(), inv_two_sigma2, weight_x.data());
-    gaussian_weights(y0, y1 - y0 + 1, corner.y(), inv_two_sigma2, weight_y.data());
+    gaussian.fill(x0, x1 - x0 + 1, corner.x(), weight_x.data());
+    gaussian.fill(y0, y1 - y0 + 1, corner.y(), weight_y.data());
     const WindowSums lanes = sum_window(
         patch, {x0, y0, y1, first_x.data(), last_x.data(), weight_x.data(), weight_y.data()});
     const double weight_sum = horizontal_sum(lanes.one);
