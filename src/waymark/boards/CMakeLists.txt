@@ -6,6 +6,7 @@ waymark_add_module(boards
           internal/board_orientation.cc
           internal/corner_grid.cc
           internal/corner_refinement.cc
+          internal/half_size.cc
           internal/point_buckets.cc
           internal/saddle_candidates.cc
           internal/x_junction.cc
@@ -18,5 +19,6 @@ if(WAYMARK_BUILD_TESTS)
   waymark_add_test(boards checkerboard_sheet_test.cc)
   waymark_add_test(boards checkerboard_detector_test.cc DEPENDS waymark_sim)
   waymark_add_test(boards internal/binomial_blur_test.cc DEPENDS opencv_imgproc)
+  waymark_add_test(boards internal/half_size_test.cc DEPENDS opencv_imgproc)
   waymark_add_test(boards checkerboard_detector_photos_test.cc DEPENDS opencv_calib3d opencv_imgcodecs)
 endif()

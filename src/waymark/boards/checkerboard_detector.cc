@@ -5,12 +5,13 @@
 #include <limits>
 #include <string>
 
-#include <opencv2/imgproc.hpp>
+#include <opencv2/core/mat.hpp>
 
 #include <waymark/boards/internal/binomial_blur.h>
 #include <waymark/boards/internal/board_orientation.h>
 #include <waymark/boards/internal/corner_grid.h>
 #include <waymark/boards/internal/corner_refinement.h>
+#include <waymark/boards/internal/half_size.h>
 #include <waymark/boards/internal/saddle_candidates.h>
 #include <waymark/boards/internal/x_junction.h>
 #include <waymark/core/error.h>
@@ -145,14 +146,13 @@ std::optional<CheckerboardDetection> CheckerboardDetector::detect(
   orientation_options.min_square_contrast = 0.5 * options_.min_corner_contrast;
   orientation_options.min_alternation = options_.min_square_alternation;
 
-  // pyramid[n] is level n (area-averaged 2x per level), built only as far as needed.
+  // pyramid[n] is level n (2x2 means per level), built only as far as needed.
   std::vector<cv::Mat> pyramid = {wrap(image)};
   cv::Mat smoothed;
   for (const int level : search_order(options_, image.width, image.height)) {
     while (static_cast<int>(pyramid.size()) <= level) {
       cv::Mat next;
-      cv::resize(pyramid.back(), next, cv::Size(pyramid.back().cols / 2, pyramid.back().rows / 2),
-                 0, 0, cv::INTER_AREA);
+      internal::half_size(view_of(pyramid.back()), next);
       pyramid.push_back(next);
     }
     internal::binomial_blur5(view_of(pyramid[level]), smoothed);
