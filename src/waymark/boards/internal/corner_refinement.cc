@@ -210,6 +210,13 @@ std::optional<Eigen::Vector2d> CornerRefiner::refine(const GrayImageView& image,
   // coarse level is within about a pixel, and a patch pixel costs more than a window pixel.
   constexpr int kPatchMarginPx = 2;
   GradientPatch patch(&grey_, &gradients_);
+  // The fit of a window centred on the estimate overshoots the corner: each move is about 0.28
+  // of the one before and reverses it (measured on the bench's board frames), so the estimate
+  // zigzags into the point whose window's fit is itself. Taking a fraction of each move damps
+  // the zigzag and needs fewer iterations; 1 / (1 + 0.28) = 0.78 would cancel it, but stops
+  // short enough of the fixed point to move the bench's corner errors by 0.0005 px, 0.84 by at
+  // most 0.0003 px. It converges to the same point for any ratio in (-1.38, 1).
+  constexpr double kStepFraction = 0.84;
   Eigen::Vector2d corner = initial_px;
   for (int iteration = 0; iteration < options.max_iterations; ++iteration) {
     // The window is centred on the pixel nearest the estimate, except that an estimate near a
@@ -262,8 +269,9 @@ std::optional<Eigen::Vector2d> CornerRefiner::refine(const GrayImageView& image,
     const double trace = normal.trace();
     const double det = normal.determinant();
     if (!(trace > 0) || det < 1e-3 * trace * trace) return std::nullopt;
-    const Eigen::Vector2d next =
+    const Eigen::Vector2d fit =
         Eigen::Vector2d(patch.centre_x(), patch.centre_y()) + normal.inverse() * rhs;
+    const Eigen::Vector2d next = corner + kStepFraction * (fit - corner);
     const double moved = (next - corner).norm();
     corner = next;
     if ((corner - initial_px).cwiseAbs().maxCoeff() > w + 1) return std::nullopt;
