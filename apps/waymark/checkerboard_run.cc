@@ -6,6 +6,7 @@
 
 #include <waymark/boards/checkerboard_centre.h>
 #include <waymark/boards/checkerboard_detector.h>
+#include <waymark/calib/view_detection.h>
 #include <waymark/core/error.h>
 #include <waymark/core/image_view.h>
 #include <waymark/io/overlay.h>
@@ -15,19 +16,10 @@
 
 #include "annotation.h"
 #include "checkerboard_record.h"
+#include "common_options.h"
 
 namespace waymark::cli {
 namespace {
-
-void check_frame_size(const Camera& camera, const Frame& frame) {
-  if (camera.width_px() != frame.gray.cols || camera.height_px() != frame.gray.rows) {
-    throw InvalidArgument("the camera file is for " + std::to_string(camera.width_px()) + "x" +
-                          std::to_string(camera.height_px()) + " images but " + frame.source +
-                          " is " + std::to_string(frame.gray.cols) + "x" +
-                          std::to_string(frame.gray.rows) +
-                          "; use the calibration made at this resolution");
-  }
-}
 
 void write_annotation(const std::filesystem::path& dir, const Frame& frame,
                       const CheckerboardFrameReport& report, const std::optional<Camera>& camera,
@@ -62,13 +54,28 @@ void run_checkerboard(FrameSource& source, const Checkerboard& board,
   std::optional<CsvWriter> csv;
   if (options.csv) csv.emplace(out, csv_header(corner_count, with_pose));
 
+  const auto write_record = [&](const CheckerboardFrameReport& report) {
+    if (csv) {
+      csv->write_row(csv_row(report, corner_count, with_pose));
+    } else {
+      json.write(to_json(report));
+    }
+  };
+  int unreadable = 0;
   while (std::optional<Frame> frame = source.next()) {
-    if (options.camera) check_frame_size(*options.camera, *frame);
     CheckerboardFrameReport report;
     report.frame = frame->index;
     report.source = frame->source;
     report.time_s = frame->time_s;
     report.target = options.target_spec;
+    if (!frame->error.empty()) {
+      ++unreadable;
+      report.error = frame->error;
+      filter.reset();  // a gap in the frames, as a frame without the board is
+      write_record(report);
+      continue;
+    }
+    if (options.camera) check_frame_size(*options.camera, *frame);
 
     const auto start = std::chrono::steady_clock::now();
     report.detection = detector.detect(view_of(frame->gray));
@@ -105,16 +112,13 @@ void run_checkerboard(FrameSource& source, const Checkerboard& board,
       filter.reset();  // never carry a smoothed pose across a frame without the board
     }
 
-    if (csv) {
-      csv->write_row(csv_row(report, corner_count, with_pose));
-    } else {
-      json.write(to_json(report));
-    }
+    write_record(report);
     if (options.annotate_dir) {
       write_annotation(*options.annotate_dir, *frame, report, options.camera, 2 * board.square_m());
     }
     if (on_frame) on_frame(outcome);
   }
+  if (unreadable > 0) throw UnreadableFrames(unreadable);
 }
 
 }  // namespace waymark::cli

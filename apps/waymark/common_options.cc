@@ -1,5 +1,7 @@
 #include "common_options.h"
 
+#include <unistd.h>
+
 #include <iostream>
 
 namespace waymark::cli {
@@ -25,17 +27,81 @@ void add_inputs_option(CLI::App& cmd, std::vector<std::string>& inputs, bool liv
       ->required();
 }
 
+void add_every_option(CLI::App& cmd, int& every) {
+  cmd.add_option("--every", every, "use every N-th frame (thins out a video)")
+      ->check(at_least(1))
+      ->capture_default_str();
+}
+
+CLI::Validator at_least(int minimum) {
+  return CLI::Validator(
+      [minimum](std::string& text) -> std::string {
+        int value = 0;
+        if (!CLI::detail::lexical_cast(text, value) || value < minimum) {
+          return "must be at least " + std::to_string(minimum) + " (got " + text + ")";
+        }
+        return {};
+      },
+      ">=" + std::to_string(minimum));
+}
+
+CLI::Validator in_range(int minimum, int maximum) {
+  return CLI::Validator(
+      [minimum, maximum](std::string& text) -> std::string {
+        int value = 0;
+        if (!CLI::detail::lexical_cast(text, value) || value < minimum || value > maximum) {
+          return "must be " + std::to_string(minimum) + " to " + std::to_string(maximum) +
+                 " (got " + text + ")";
+        }
+        return {};
+      },
+      std::to_string(minimum) + "-" + std::to_string(maximum));
+}
+
+UnreadableFrames::UnreadableFrames(int count)
+    : Error(std::to_string(count) + (count == 1 ? " frame" : " frames") +
+            " could not be read (see \"error\" in the records or the report); every other "
+            "frame was processed") {}
+
+namespace {
+
+void write_status(std::ostream& out, const DetectionProgress& progress) {
+  out << "detecting: " << progress.frames_read << " frames, " << progress.views_found
+      << " with the board";
+}
+
+}  // namespace
+
+ProgressLine::ProgressLine() : ProgressLine(std::cerr, ::isatty(STDERR_FILENO) == 1) {}
+
+ProgressLine::ProgressLine(std::ostream& out, bool terminal) : out_(out), terminal_(terminal) {}
+
 ProgressLine::~ProgressLine() { end(); }
 
 void ProgressLine::show(const DetectionProgress& progress) {
-  std::cerr << "\rdetecting: " << progress.frames_read << " frames, " << progress.views_found
-            << " with the board" << std::flush;
-  open_ = true;
+  if (terminal_) {
+    out_ << "\r";
+    write_status(out_, progress);
+    out_ << std::flush;
+    open_ = true;
+    return;
+  }
+  unshown_ = progress;
+  if (progress.frames_read % kLinesEvery == 0) {
+    write_status(out_, progress);
+    out_ << "\n";
+    unshown_.reset();
+  }
 }
 
 void ProgressLine::end() {
-  if (open_) std::cerr << "\n";
+  if (open_) out_ << "\n";
   open_ = false;
+  if (unshown_) {
+    write_status(out_, *unshown_);
+    out_ << "\n";
+    unshown_.reset();
+  }
 }
 
 }  // namespace waymark::cli

@@ -2,12 +2,15 @@
 // What several subcommands share, worded once: the target, camera and input options, and the
 // progress line of the commands that detect over many images.
 
+#include <optional>
+#include <ostream>
 #include <string>
 #include <vector>
 
 #include <CLI/CLI.hpp>
 
 #include <waymark/calib/view_detection.h>
+#include <waymark/core/error.h>
 
 namespace waymark::cli {
 
@@ -21,19 +24,44 @@ inline constexpr const char* kMarkerSizeHelp =
     "smaller border square; give that as SIDE border=LENGTH: marker:apriltag_41h12:0:border=50mm\n"
     "prints the same 90mm square as marker:apriltag_41h12:0:90mm.";
 
+// Thrown once a run has done everything it could while some frames could not be read (a corrupt
+// or truncated image); their records or the report say which and why. main() exits with
+// kExitUnreadableFrames, so a script can tell a partial run from a whole one.
+class UnreadableFrames : public Error {
+ public:
+  explicit UnreadableFrames(int count);
+};
+inline constexpr int kExitUnreadableFrames = 3;
+
+// The exit codes, for the help of every command that reads frames.
+inline constexpr const char* kExitCodesHelp =
+    "Exit codes: 0 done; 1 failed; 2 bad usage; 3 done, but some frames could not be read\n"
+    "(a corrupt or truncated image: its record carries \"error\" and the run goes on).";
+
 // `required` false for commands that can look for other targets instead (detect --family).
 CLI::Option* add_checkerboard_target_option(CLI::App& cmd, std::string& target,
                                             bool required = true);
 void add_camera_option(CLI::App& cmd, std::string& camera_file);
 // `live` says whether camera:N makes sense for the command (not for calibration).
 void add_inputs_option(CLI::App& cmd, std::vector<std::string>& inputs, bool live);
+// --every N (use every N-th frame), shared by the commands that read many frames.
+void add_every_option(CLI::App& cmd, int& every);
 
-// One status line on stderr, rewritten in place as detection goes on; it is ended (a line
-// break) when the object goes away, so whatever is printed next, a report or an error
-// message, starts on a line of its own.
+// A check that names the option the user typed: "--threads: must be at least 1 (got 0)".
+CLI::Validator at_least(int minimum);
+// The same with an upper bound: "--decimate: must be 1 to 8 (got 9)".
+CLI::Validator in_range(int minimum, int maximum);
+
+// Progress on stderr as detection goes on. On a terminal, one status line rewritten in place and
+// ended (a line break) when the object goes away, so whatever is printed next, a report or an
+// error message, starts on a line of its own. Into a file or a pipe, where rewriting would pile
+// every update into one line, a plain line every kLinesEvery frames and one for the last.
 class ProgressLine {
  public:
-  ProgressLine() = default;
+  static constexpr int kLinesEvery = 50;
+  ProgressLine();
+  // For tests: the output and whether it is a terminal, instead of stderr's.
+  ProgressLine(std::ostream& out, bool terminal);
   ProgressLine(const ProgressLine&) = delete;
   ProgressLine& operator=(const ProgressLine&) = delete;
   ~ProgressLine();
@@ -42,7 +70,10 @@ class ProgressLine {
   void end();
 
  private:
-  bool open_ = false;
+  std::ostream& out_;
+  bool terminal_;
+  bool open_ = false;                         // a terminal line waits for its line break
+  std::optional<DetectionProgress> unshown_;  // the latest status not yet written as a line
 };
 
 }  // namespace waymark::cli

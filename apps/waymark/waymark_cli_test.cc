@@ -7,6 +7,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <map>
 #include <sstream>
 #include <string>
@@ -219,23 +220,135 @@ TEST_F(CliTest, DetectFindsMarkersOfSeveralFamiliesInOnePass) {
             0u);
 }
 
-TEST_F(CliTest, CorruptImageFailsNamingTheFile) {
-  const fs::path corrupt = dir_ / "broken.jpg";
-  std::ofstream(corrupt) << "this is not a jpeg";
-  const CliRun r = run("detect --target checkerboard:9x6:25mm " + corrupt.string());
-  EXPECT_NE(r.exit_code, 0);
-  EXPECT_NE(r.err.find("broken.jpg"), std::string::npos) << r.err;
+// A frame that cannot be read, whether it is the only input or one file of a folder, gets a
+// record with "error" in its place; the run goes on and exits 3. libjpeg's own words reach the
+// record, not the terminal.
+TEST_F(CliTest, UnreadableFramesAreRecordedAndTheRunGoesOn) {
+  const fs::path folder = dir_ / "frames";
+  fs::create_directories(folder);
+  std::ifstream in(kOpenCvData / "left01.jpg", std::ios::binary);
+  const std::string jpeg((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  std::ofstream(folder / "a_whole.jpg", std::ios::binary) << jpeg;
+  std::ofstream(folder / "b_cut.jpg", std::ios::binary) << jpeg.substr(0, 2048);
+  std::ofstream(folder / "c_text.jpg") << "this is not a jpeg";
+  std::ofstream(folder / "d_whole.jpg", std::ios::binary) << jpeg;
+
+  for (const std::string& what :
+       {std::string("--target checkerboard:9x6:25mm"), std::string("--family apriltag_36h11")}) {
+    const CliRun r = run("detect " + what + " " + folder.string());
+    EXPECT_EQ(r.exit_code, 3) << what << "\n" << r.err;
+    const auto lines = json_lines(r.out);
+    ASSERT_EQ(lines.size(), 4u) << what;
+    EXPECT_FALSE(lines[0].contains("error")) << lines[0];
+    EXPECT_NE(lines[1]["error"].get<std::string>().find("Premature end of JPEG file"),
+              std::string::npos)
+        << lines[1];
+    EXPECT_NE(lines[2]["error"].get<std::string>().find("c_text.jpg"), std::string::npos)
+        << lines[2];
+    EXPECT_FALSE(lines[3].contains("error")) << lines[3];
+    EXPECT_FALSE(lines[1]["detected"].get<bool>());
+    EXPECT_EQ(r.err.find("Premature end"), std::string::npos) << r.err;
+    EXPECT_NE(r.err.find("error: 2 frames could not be read"), std::string::npos) << r.err;
+  }
+  // The checkerboard is found in the whole frames on either side of the broken ones.
+  const CliRun board = run("detect --target checkerboard:9x6:25mm " + folder.string());
+  const auto lines = json_lines(board.out);
+  EXPECT_TRUE(lines.at(0)["detected"].get<bool>());
+  EXPECT_TRUE(lines.at(3)["detected"].get<bool>());
+
+  // One broken file alone: the same record, the same exit code.
+  const CliRun alone = run("detect --target checkerboard:9x6:25mm " + (folder / "b_cut.jpg").string());
+  EXPECT_EQ(alone.exit_code, 3) << alone.err;
+  ASSERT_EQ(json_lines(alone.out).size(), 1u);
+  EXPECT_TRUE(json_lines(alone.out)[0].contains("error"));
+
+  // CSV keeps one row per frame, the message in the last column.
+  const CliRun csv = run("detect --csv --family apriltag_36h11 " + folder.string());
+  EXPECT_EQ(csv.exit_code, 3);
+  EXPECT_EQ(std::count(csv.out.begin(), csv.out.end(), '\n'), 1 + 4) << csv.out;
+  EXPECT_NE(csv.out.find(",error\n"), std::string::npos) << csv.out;
 }
 
+// pose and check-calibration refuse a camera of another image size alike: the same message and
+// exit code, and check-calibration before detecting anything (no progress line).
 TEST_F(CliTest, CameraOfAnotherImageSizeIsRefused) {
   cv::Mat big;
   cv::resize(cv::imread((kOpenCvData / "left01.jpg").string()), big, cv::Size(1280, 960));
   const fs::path image = dir_ / "big.png";
   cv::imwrite(image.string(), big);
-  const CliRun r = run("pose --camera " + (kOpenCvData / "left_intrinsics.yml").string() +
-                       " --target checkerboard:9x6:25mm " + image.string());
-  EXPECT_NE(r.exit_code, 0);
-  EXPECT_NE(r.err.find("640x480"), std::string::npos) << r.err;
+  const std::string camera_and_target = "--camera " +
+                                        (kOpenCvData / "left_intrinsics.yml").string() +
+                                        " --target checkerboard:9x6:25mm " + image.string();
+  for (const char* verb : {"pose", "check-calibration"}) {
+    const CliRun r = run(std::string(verb) + " " + camera_and_target);
+    EXPECT_EQ(r.exit_code, 2) << verb;
+    EXPECT_EQ(r.err.rfind("error: the camera file is for 640x480 images but", 0), 0u)
+        << verb << ": " << r.err;
+    EXPECT_EQ(r.err.find("detecting:"), std::string::npos) << verb << ": " << r.err;
+  }
+}
+
+// `--family F a.png b.png`: each repeatable option takes one value, the rest stay inputs.
+TEST_F(CliTest, SeveralInputsAfterARepeatableOption) {
+  const std::string photos =
+      (kOpenCvData / "left01.jpg").string() + " " + (kOpenCvData / "left02.jpg").string();
+  for (const std::string& args :
+       {"detect --family apriltag_36h11 " + photos,
+        "detect --family apriltag_36h11 --family aruco_6x6_250 " + photos,
+        "detect " + (kOpenCvData / "left01.jpg").string() + " --family apriltag_36h11 " +
+            (kOpenCvData / "left02.jpg").string()}) {
+    const CliRun r = run(args);
+    ASSERT_EQ(r.exit_code, 0) << args << "\n" << r.err;
+    const auto lines = json_lines(r.out);
+    ASSERT_EQ(lines.size(), 2u) << args;
+    EXPECT_NE(lines[0]["source"].get<std::string>().find("left01.jpg"), std::string::npos);
+    EXPECT_NE(lines[1]["source"].get<std::string>().find("left02.jpg"), std::string::npos);
+  }
+}
+
+// Usage errors: "error: " first, the option as the user typed it, exit 2, nothing on stdout.
+TEST_F(CliTest, UsageErrorsNameWhatTheUserTyped) {
+  const std::string photo = (kOpenCvData / "left01.jpg").string();
+  const std::string camera = (kOpenCvData / "left_intrinsics.yml").string();
+  struct Case {
+    std::string args;
+    std::string message_part;
+  };
+  const std::vector<Case> cases = {
+      {"detect --family apriltag_36h11 --threads 0 " + photo, "--threads: must be 1 to 256"},
+      {"detect --family apriltag_36h11 --decimate 9 " + photo, "--decimate: must be 1 to 8"},
+      {"calibrate --target checkerboard:9x6:25mm --every 0 -o " + (dir_ / "c.yml").string() +
+           " " + photo,
+       "--every: must be at least 1"},
+      {"check-calibration --camera " + camera + " --target checkerboard:9x6:25mm --every -2 " +
+           photo,
+       "--every: must be at least 1"},
+      {"print --target marker:apriltag_36h11:0:50mm --dpi 5 -o " + (dir_ / "m.png").string(),
+       "--dpi: must be 10 to 4800"},
+      {"detect --target checkerboard:9x6:1e400mm " + photo, "out of range"},
+      {"detect --nosuchoption --family apriltag_36h11 " + photo, "--nosuchoption"},
+      {"pose --camera " + photo + " --target checkerboard:9x6:25mm " + photo, "not a text file"},
+      {"locate --help", "unknown command 'locate'; the commands are detect, pose, render"},
+      {"locate", "unknown command 'locate'"},
+  };
+  for (const Case& c : cases) {
+    const CliRun r = run(c.args);
+    EXPECT_NE(r.exit_code, 0) << c.args;
+    EXPECT_EQ(r.err.rfind("error: ", 0), 0u) << c.args << "\n" << r.err;
+    EXPECT_NE(r.err.find(c.message_part), std::string::npos) << c.args << "\n" << r.err;
+    for (const char ch : r.err) {
+      EXPECT_TRUE(ch == '\n' || static_cast<unsigned char>(ch) >= 0x20) << c.args << ": " << r.err;
+    }
+    EXPECT_TRUE(r.out.empty()) << c.args << "\n" << r.out;
+  }
+  EXPECT_FALSE(fs::exists(dir_ / "c.yml"));
+  EXPECT_FALSE(fs::exists(dir_ / "m.png"));
+}
+
+TEST_F(CliTest, VersionIsPrinted) {
+  const CliRun r = run("--version");
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(r.out.rfind("waymark 0.", 0), 0u) << r.out;
 }
 
 TEST_F(CliTest, PrintWritesAMarkerAtExactSize) {
@@ -309,6 +422,9 @@ TEST_F(CliTest, CalibrateWritesAFileAndAFailedRunKeepsIt) {
   }
   const CliRun r = run("calibrate --target checkerboard:9x6:25mm -o " + camera.string() + photos);
   ASSERT_EQ(r.exit_code, 0) << r.err;
+  // stderr is a file here: progress comes as plain lines, never rewritten with '\r'.
+  EXPECT_EQ(r.err.find('\r'), std::string::npos) << r.err;
+  EXPECT_EQ(r.err.rfind("detecting: 13 frames, 13 with the board\n", 0), 0u) << r.err;
   const auto summary = nlohmann::json::parse(r.out);
   // OpenCV's sample calibration of the same camera has fx = 535.9 px.
   EXPECT_NEAR(summary["camera"]["fx_px"].get<double>(), 535.9, 0.01 * 535.9);
@@ -316,6 +432,23 @@ TEST_F(CliTest, CalibrateWritesAFileAndAFailedRunKeepsIt) {
   std::ifstream before_in(camera);
   std::stringstream before;
   before << before_in.rdbuf();
+
+  // A truncated photo among them is left out and named; the calibration is written, exit 3.
+  std::ifstream in(kOpenCvData / "left10.jpg", std::ios::binary);
+  const std::string jpeg((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const fs::path cut = dir_ / "left10_cut.jpg";
+  std::ofstream(cut, std::ios::binary) << jpeg.substr(0, 2048);
+  const fs::path partial_camera = dir_ / "partial.yml";
+  const CliRun partial = run("calibrate --target checkerboard:9x6:25mm -o " +
+                             partial_camera.string() + photos + " " + cut.string());
+  EXPECT_EQ(partial.exit_code, 3) << partial.err;
+  EXPECT_TRUE(fs::exists(partial_camera));
+  EXPECT_NE(partial.err.find("could not read 1 frames:"), std::string::npos) << partial.err;
+  const auto partial_summary = nlohmann::json::parse(partial.out);
+  ASSERT_EQ(partial_summary["unreadable_frames"].size(), 1u);
+  EXPECT_NE(partial_summary["unreadable_frames"][0].get<std::string>().find("left10_cut.jpg"),
+            std::string::npos);
+  EXPECT_EQ(partial_summary["frames_read"], 14);
 
   const CliRun failed = run("calibrate --target checkerboard:9x6:25mm -o " + camera.string() + " " +
                             (kOpenCvData / "baboon.jpg").string());

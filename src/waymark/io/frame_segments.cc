@@ -3,6 +3,7 @@
 #include <chrono>
 #include <cmath>
 #include <string>
+#include <string_view>
 #include <utility>
 #include <vector>
 
@@ -12,9 +13,29 @@
 #include <opencv2/videoio/registry.hpp>
 
 #include <waymark/core/error.h>
+#include <waymark/io/internal/decoder_messages.h>
 
 namespace waymark::internal {
 namespace {
+
+// Whether a decoder's messages say that the picture is not whole. libjpeg warns when data ends
+// early or cannot be decoded ("Premature end of JPEG file", "Corrupt JPEG data: premature end
+// of data segment") and fills the rest with grey; "extraneous bytes before marker" is sloppy
+// writing around a picture that still decodes whole, and libpng's warnings (e.g. about an
+// incorrect sRGB profile) concern metadata, not pixels.
+bool reports_damage(const std::string& messages) {
+  std::size_t start = 0;
+  while (start < messages.size()) {
+    std::size_t end = messages.find("; ", start);
+    if (end == std::string::npos) end = messages.size();
+    const std::string_view message(messages.data() + start, end - start);
+    const bool harmless = message.starts_with("libpng warning") ||
+                          message.find("extraneous bytes before marker") != std::string::npos;
+    if (!harmless) return true;
+    start = end + 2;
+  }
+  return false;
+}
 
 class ImageSegment : public Segment {
  public:
@@ -31,17 +52,23 @@ class ImageSegment : public Segment {
     if (position_ >= images_.size()) return std::nullopt;
     const std::filesystem::path& path = images_[position_];
     Frame frame;
-    try {
-      // ANYCOLOR keeps gray images gray and gives BGR otherwise, always 8-bit, with the EXIF
-      // orientation applied as every image viewer does.
-      frame.image = cv::imread(path.string(), cv::IMREAD_ANYCOLOR);
-    } catch (const cv::Exception&) {
-      frame.image.release();
-    }
+    const std::string messages = decoder_messages_of([&] {
+      try {
+        // ANYCOLOR keeps gray images gray and gives BGR otherwise, always 8-bit, with the EXIF
+        // orientation applied as every image viewer does.
+        frame.image = cv::imread(path.string(), cv::IMREAD_ANYCOLOR);
+      } catch (const cv::Exception&) {
+        frame.image.release();
+      }
+    });
     if (frame.image.empty()) {
-      throw IoError("image '" + path.string() +
+      frame.error = "image '" + path.string() +
                     "' cannot be read: it is corrupt, truncated, not readable by this user or "
-                    "not an image OpenCV can decode; replace or remove it");
+                    "not an image OpenCV can decode" +
+                    (messages.empty() ? "" : " (" + messages + ")");
+    } else if (reports_damage(messages)) {
+      frame.image.release();
+      frame.error = "image '" + path.string() + "' is damaged: " + messages;
     }
     frame.source = path.string();
     frame.time_s = static_cast<double>(position_) / images_fps_;
@@ -98,19 +125,35 @@ class VideoSegment : public Segment {
   }
 
  private:
-  // The container's timestamp of the frame just read. Backends that do not report one give
-  // 0 (or garbage) for every frame; then the nominal frame rate stands in.
-  double timestamp_s() const {
+  // The container's timestamp of the frame just read, counted from the first frame. Some files
+  // stamp their first frame a frame period late (opencv-doc's Megamind.avi: 41.7 ms at 23.976
+  // fps), so the first frame's stamp is the origin. Backends that do not report a stamp give 0
+  // (or garbage), as FFmpeg does for the last frame of such files; then the frame goes as many
+  // nominal periods after the last one read as frames were grabbed since.
+  double timestamp_s() {
     const double ms = capture_.get(cv::CAP_PROP_POS_MSEC);
     const bool reported = std::isfinite(ms) && ms >= 0 && (ms > 0 || frame_number_ == 0);
-    if (reported) return ms / 1000.0;
-    return fps_ > 0 ? frame_number_ / fps_ : 0.0;
+    double time_s = 0;
+    if (frame_number_ == 0) {
+      first_stamp_s_ = reported ? ms / 1000.0 : 0.0;
+    } else if (reported && ms / 1000.0 - first_stamp_s_ > previous_time_s_) {
+      time_s = ms / 1000.0 - first_stamp_s_;
+    } else {
+      const int periods = frame_number_ - previous_frame_number_;
+      time_s = previous_time_s_ + (fps_ > 0 ? periods / fps_ : 0.0);
+    }
+    previous_time_s_ = time_s;
+    previous_frame_number_ = frame_number_;
+    return time_s;
   }
 
   cv::VideoCapture capture_;
   std::filesystem::path path_;
   double fps_ = 0;
   int frame_number_ = 0;
+  double first_stamp_s_ = 0;
+  double previous_time_s_ = 0;
+  int previous_frame_number_ = 0;
 };
 
 class CameraSegment : public Segment {
