@@ -5,12 +5,13 @@
 #include <limits>
 #include <string>
 
-#include <opencv2/imgproc.hpp>
+#include <opencv2/core/mat.hpp>
 
 #include <waymark/boards/internal/binomial_blur.h>
 #include <waymark/boards/internal/board_orientation.h>
 #include <waymark/boards/internal/corner_grid.h>
 #include <waymark/boards/internal/corner_refinement.h>
+#include <waymark/boards/internal/half_size.h>
 #include <waymark/boards/internal/saddle_candidates.h>
 #include <waymark/boards/internal/x_junction.h>
 #include <waymark/core/error.h>
@@ -76,6 +77,7 @@ std::optional<std::vector<Eigen::Vector2d>> refine_lattice(
     initial.push_back(scale * p + Eigen::Vector2d::Constant(0.5 * (scale - 1)));
   }
   std::vector<Eigen::Vector2d> refined(initial.size());
+  internal::CornerRefiner refiner;
   for (int j = 0; j < lattice.height; ++j) {
     for (int i = 0; i < lattice.width; ++i) {
       const int k = j * lattice.width + i;
@@ -83,7 +85,7 @@ std::optional<std::vector<Eigen::Vector2d>> refine_lattice(
       internal::CornerRefinementOptions refinement;
       refinement.half_window_px =
           std::clamp(static_cast<int>(0.4 * spacing), 2, options.max_refinement_half_window_px);
-      const auto corner = internal::refine_corner(image, initial[k], refinement);
+      const auto corner = refiner.refine(image, initial[k], refinement);
       if (!corner) return std::nullopt;
       if (lattice.predicted[k] &&
           !internal::classify_x_junction(image, *corner, full_resolution_ring_px(spacing),
@@ -144,14 +146,13 @@ std::optional<CheckerboardDetection> CheckerboardDetector::detect(
   orientation_options.min_square_contrast = 0.5 * options_.min_corner_contrast;
   orientation_options.min_alternation = options_.min_square_alternation;
 
-  // pyramid[n] is level n (area-averaged 2x per level), built only as far as needed.
+  // pyramid[n] is level n (2x2 means per level), built only as far as needed.
   std::vector<cv::Mat> pyramid = {wrap(image)};
   cv::Mat smoothed;
   for (const int level : search_order(options_, image.width, image.height)) {
     while (static_cast<int>(pyramid.size()) <= level) {
       cv::Mat next;
-      cv::resize(pyramid.back(), next, cv::Size(pyramid.back().cols / 2, pyramid.back().rows / 2),
-                 0, 0, cv::INTER_AREA);
+      internal::half_size(view_of(pyramid.back()), next);
       pyramid.push_back(next);
     }
     internal::binomial_blur5(view_of(pyramid[level]), smoothed);

@@ -1,6 +1,7 @@
 #include <waymark/boards/internal/saddle_candidates.h>
 
 #include <algorithm>
+#include <bit>
 #include <cmath>
 #include <cstdint>
 #include <cstring>
@@ -47,6 +48,15 @@ WAYMARK_SIMD_CLONES void flag_maxima(const float* here, const float* above, cons
   }
 }
 
+// Where the parabola through (-1, before), (0, peak), (1, after) peaks, in [-0.5, 0.5]: the
+// sub-pixel saddle point along one axis. It starts the full-resolution refinement a fraction of
+// a pixel from the corner instead of up to a level pixel, which saves it an iteration.
+double peak_offset(float before, float peak, float after) {
+  const double curvature = static_cast<double>(before) - 2.0 * peak + after;
+  if (!(curvature < 0)) return 0;  // a plateau
+  return std::clamp(0.5 * (before - after) / curvature, -0.5, 0.5);
+}
+
 }  // namespace
 
 std::vector<SaddleCandidate> find_saddle_candidates(const GrayImageView& smoothed,
@@ -56,6 +66,7 @@ std::vector<SaddleCandidate> find_saddle_candidates(const GrayImageView& smoothe
   struct Maximum {
     int x, y;
     float response;
+    float left, right, above, below;  // the neighbours' responses, for the sub-pixel peak
   };
   std::vector<Maximum> maxima;
   const int border = std::max(kStep + 1, static_cast<int>(std::ceil(ring_radius_px)) + 1);
@@ -89,13 +100,15 @@ std::vector<SaddleCandidate> find_saddle_candidates(const GrayImageView& smoothe
                 width - border, flags.data());
     int last_x = -2;
     for (int x = border; x < width - border; x += 8) {
+      // Eight flags at a time (flags past the row's end stay 0), one set bit per maximum.
       std::uint64_t block;
       std::memcpy(&block, flags.data() + x, sizeof block);
-      if (block == 0) continue;
-      for (int k = x; k < std::min(x + 8, width - border); ++k) {
+      for (; block != 0; block &= block - 1) {
+        const int k = x + std::countr_zero(block) / 8;
         // One pixel per plateau: skip a maximum right next to the previous one.
-        if (!flags[k] || k == last_x + 1) continue;
-        maxima.push_back({k, y, here[k]});
+        if (k == last_x + 1) continue;
+        maxima.push_back({k, y, here[k], here[k - 1], here[k + 1], response_of(y - 1)[k],
+                          response_of(y + 1)[k]});
         last_x = k;
       }
     }
@@ -109,12 +122,11 @@ std::vector<SaddleCandidate> find_saddle_candidates(const GrayImageView& smoothe
     maxima.resize(tested);
   }
   const IntegerRing ring(ring_radius_px, smoothed.stride_bytes);
-  RingSamples samples;
   for (const Maximum& m : maxima) {
-    const std::uint8_t* centre = smoothed.row(m.y) + m.x;
-    ring.sample(centre, &samples);
-    if (auto junction = classify_ring(samples, *centre, min_contrast)) {
-      candidates.push_back({Eigen::Vector2d(m.x, m.y), *junction});
+    if (auto junction = ring.classify(smoothed.row(m.y) + m.x, min_contrast)) {
+      const Eigen::Vector2d offset(peak_offset(m.left, m.response, m.right),
+                                   peak_offset(m.above, m.response, m.below));
+      candidates.push_back({Eigen::Vector2d(m.x, m.y) + offset, *junction});
     }
   }
   std::sort(candidates.begin(), candidates.end(),
