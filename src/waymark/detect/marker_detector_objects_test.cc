@@ -61,18 +61,24 @@ Count count_tags(const MarkerObjectViewSpec& spec, int views, std::uint64_t seed
   return count;
 }
 
-// Margins of a quarter to half a cell, clean light: the side profiles that reach a cell out from
-// the border cross the narrow paper into the face beyond, and are cut at the paper's peak
-// (edge_refinement.h); without that, refinement loses the tags whose quad and code are fine
-// (10 of 54 found within 2 px; 26 with it). The others are lost in segmentation, where the border
-// and a darker face beyond the paper make one blob.
-TEST(MarkerDetectorObjects, TagsWithAQuarterCellOfPaperToTheFaceEdge) {
+// Clean light, tags of 30-80 px with a quarter to half a cell of paper to the face's edge.
+MarkerObjectViewSpec clean_narrow_margins() {
   MarkerObjectViewSpec spec;
   spec.conditions = MarkerObjectViewSpec::Conditions::kClean;
   spec.min_margin_cells = 0.25;
   spec.max_margin_cells = 0.5;
   spec.min_side_px = 30;
   spec.max_side_px = 80;
+  return spec;
+}
+
+// Margins of a quarter to half a cell, clean light: the side profiles that reach a cell out from
+// the border cross the narrow paper into the face beyond, and are cut at the paper's peak
+// (edge_refinement.h); without that, refinement loses the tags whose quad and code are fine
+// (10 of 54 found within 2 px; 26 with it). The others are lost in segmentation, where the border
+// and a darker face beyond the paper make one blob.
+TEST(MarkerDetectorObjects, TagsWithAQuarterCellOfPaperToTheFaceEdge) {
+  const MarkerObjectViewSpec spec = clean_narrow_margins();
   const Count count = count_tags(spec, 12, 7001);
   EXPECT_GE(count.found, 0.45 * count.tags) << count.found << " of " << count.tags;
   EXPECT_EQ(count.wrong, 0);
@@ -84,12 +90,7 @@ TEST(MarkerDetectorObjects, TagsWithAQuarterCellOfPaperToTheFaceEdge) {
 // over 12 views from each of 8001, 9001, 10001), where a side still runs partly along the paper's
 // edge; none here.
 TEST(MarkerDetectorObjects, TagsWithAQuarterCellOfPaperCutFromTheFaceBeyond) {
-  MarkerObjectViewSpec spec;
-  spec.conditions = MarkerObjectViewSpec::Conditions::kClean;
-  spec.min_margin_cells = 0.25;
-  spec.max_margin_cells = 0.5;
-  spec.min_side_px = 30;
-  spec.max_side_px = 80;
+  const MarkerObjectViewSpec spec = clean_narrow_margins();
   MarkerDetectorOptions options;
   options.cut_blob_necks = true;
   const Count count = count_tags(spec, 24, 7001, options);

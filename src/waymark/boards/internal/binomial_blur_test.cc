@@ -1,12 +1,14 @@
 #include <waymark/boards/internal/binomial_blur.h>
 
-#include <random>
-
 #include <gtest/gtest.h>
 #include <opencv2/imgproc.hpp>
 
+#include <waymark/boards/internal/random_image_test.h>
+
 namespace waymark::internal {
 namespace {
+
+using test::random_image;
 
 // The same filter in floating point by OpenCV, rounded: the reference.
 cv::Mat reference_blur(const cv::Mat& image) {
@@ -17,17 +19,6 @@ cv::Mat reference_blur(const cv::Mat& image) {
   cv::Mat rounded;
   blurred.convertTo(rounded, CV_8U);
   return rounded;
-}
-
-cv::Mat random_image(int width, int height, unsigned seed) {
-  std::mt19937 rng(seed);
-  std::uniform_int_distribution<int> grey(0, 255);
-  cv::Mat image(height, width, CV_8UC1);
-  for (int y = 0; y < height; ++y) {
-    for (int x = 0; x < width; ++x)
-      image.at<std::uint8_t>(y, x) = static_cast<std::uint8_t>(grey(rng));
-  }
-  return image;
 }
 
 TEST(BinomialBlur, MatchesTheFloatingPointFilterToOneGreyLevel) {

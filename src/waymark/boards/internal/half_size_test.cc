@@ -1,23 +1,14 @@
 #include <waymark/boards/internal/half_size.h>
 
-#include <random>
-
 #include <gtest/gtest.h>
 #include <opencv2/imgproc.hpp>
+
+#include <waymark/boards/internal/random_image_test.h>
 
 namespace waymark::internal {
 namespace {
 
-cv::Mat random_image(int width, int height, unsigned seed) {
-  std::mt19937 rng(seed);
-  std::uniform_int_distribution<int> grey(0, 255);
-  cv::Mat image(height, width, CV_8UC1);
-  for (int y = 0; y < height; ++y) {
-    for (int x = 0; x < width; ++x)
-      image.at<std::uint8_t>(y, x) = static_cast<std::uint8_t>(grey(rng));
-  }
-  return image;
-}
+using test::random_image;
 
 TEST(HalfSize, EqualsOpenCVsAreaResizeForEvenSizes) {
   for (const cv::Size size :
