@@ -71,9 +71,8 @@ struct MarkerDetectorOptions {
   // (about 1.1 px at 10 grey levels, at most 3 px) before thresholding. Refinement and cell
   // sampling still read the unsmoothed full-resolution image, so corner accuracy and the decoded
   // cells are unchanged; only segmentation sees the smoothed copy. Images below the limit are
-  // searched exactly as without it. bench/markers, noise_10 (sigma 10, 1280x720): 143 ms -> 2.9
-  // ms per frame (clean buckets 4-5 ms), same detections and corner error. false = never smooth
-  // (the behaviour of earlier versions), e.g. for markers of a pixel or two per cell in noise,
+  // searched exactly as without it (measured effect: bench/README.md, "What the detector's
+  // options cost"). false = never smooth, e.g. for markers of a pixel or two per cell in noise,
   // which smoothing can merge into their surroundings. Default true.
   bool adapt_to_noise = true;
   // Smallest printed-square side searched and reported (the mean of its four sides),
@@ -98,16 +97,10 @@ struct MarkerDetectorOptions {
   // explains the pixels down to about the image's noise and moves no corner by more than 0.6
   // cell; otherwise the border's corners stay (as under motion blur, which its model does not
   // explain). A marker whose border cells are under 2 px, where the side refinement can fail, is
-  // then also read from the segmentation's corners and kept only if the fit succeeds (10-14 px
-  // recall: 91 / 90 / 94 -> 94 / 94 / 95 %).
-  // bench/markers (seed 20261214, 640x480 / 1280x720 / 1920x1080), corner RMSE: at 10-14 px
-  // 0.18 / 0.18 / 0.21 -> 0.021 / 0.020 / 0.020 px, at 14-20 px 0.094 / 0.085 / 0.092 -> 0.020 /
-  // 0.017 / 0.018 px, at 20-30 px 0.023 / 0.022 / 0.027 -> 0.013 / 0.015 / 0.013 px; varied
-  // conditions (1280x720, 20-120 px: fitted under 20 px only 0.114) 0.068 px, Gaussian blur
-  // sigma 1.5 px 0.031 -> 0.024 px. Cost: about 0.5 M instructions per fitted marker of 20-60 px
-  // (a bounded sample of its pixels), 0.4 M under 20 px: about a quarter of the frame at 640x480
-  // with 6 markers of 20-30 px or at 1280x720 with 24 of 20-50 px. false = the border's sides only,
-  // for speed on many markers. Default true.
+  // then also read from the segmentation's corners and kept only if the fit succeeds. It costs
+  // about a quarter of the frame's time with many small markers, and cuts small markers' corner
+  // error several times (bench/README.md, "What the detector's options cost"). false = the
+  // border's sides only, for speed on many markers. Default true.
   bool refine_from_pattern = true;
   // Markers printed with a narrow margin to the edge of what carries them (tags on the faces of
   // foam cubes and boxes, a quarter to one cell of paper to the face's edge), with a darker face,
@@ -115,14 +108,10 @@ struct MarkerDetectorOptions {
   // threshold's mask, the border and what lies beyond make one blob that is no quad, and the
   // marker is not found. true = such blobs (20..320 searched px across, a fifth of their box dark
   // or more) are cut where the image shows a light ridge through them and where they touch only
-  // at a corner, and their pieces tried again. sim/marker_object_views (1280x720, varied
-  // conditions, seeds 1000..1039): 95 -> 103 of 188 tags found (AprilTag 3 at decimate 1: about
-  // 53 %); clean, margins 0.25-0.5 cell, 24 views from seed 7001: 59 -> 68 of 111 within 2 px.
-  // On other seeds a few found this way (2 of 102 over 12 views from each of 8001, 9001, 10001)
-  // have a corner 2..3 px off, where a side still runs partly along the paper's edge. Cost: most
-  // blobs of a textured background that give no quad are cut too: +39 % instructions per frame
-  // over ten bench/markers frames with photo backgrounds, varied conditions and clean renders
-  // (quad search 72 -> 131 M). Default false.
+  // at a corner, and their pieces tried again: more such tags found, a few of them with a corner
+  // 2..3 px off where a side still runs partly along the paper's edge. Off by default because
+  // most blobs of a textured background that give no quad are cut too, which costs about 40 %
+  // more time on such frames (bench/README.md, "What the detector's options cost"). Default false.
   bool cut_blob_necks = false;
 
   void validate() const;
@@ -162,17 +151,8 @@ class MarkerDetector {
   std::unique_ptr<Impl> impl_;
 };
 
-// Measured speed and recall per decimation, from bench/markers (full run, seed 20261214, single
-// thread, Release, an idle 2-core machine): 4 apriltag_36h11 markers per frame on cluttered and
-// natural backgrounds, 10 frames per size bucket (printed-square side 10..300 px); detected
-// markers and median time per frame over the buckets.
-//   decimation  640x480               1280x720              1920x1080
-//   1           94-100 %, 1.0-1.8 ms  94-100 %, 1.5-3.0 ms  95-100 %, 3.5-4.7 ms
-//   2           0.6-1.2 ms            1.1-2.1 ms            2.2-3.3 ms
-//   4           0.2-0.9 ms            0.5-1.3 ms            1.7-3.1 ms
-// Decimation 2 finds every marker from about 20 px (10-14 px: 9-22 %, 14-20 px: 66-78 %),
-// decimation 4 from about 60 px (30-60 px: 70-82 %, 20-30 px: 17-32 %).
-// Decimation loses the smallest markers first; corner accuracy is the same at every setting.
-// Sensor noise is handled by adapt_to_noise (above).
+// Decimation loses the smallest markers first (2: every marker from about 20 px, 4: from about
+// 60 px); corner accuracy is the same at every setting. Measured recall and time per setting:
+// bench/README.md, "What the detector's options cost".
 
 }  // namespace waymark
