@@ -27,6 +27,7 @@ void add_calibrate_command(CLI::App& app) {
     std::string ros_file;
     std::string camera_name = "camera";
     bool keep_outliers = false;
+    bool full_precision = false;
   };
   auto args = std::make_shared<Args>();
   CLI::App* cmd = app.add_subcommand(
@@ -40,6 +41,7 @@ void add_calibrate_command(CLI::App& app) {
   cmd->add_option("--model", args->model,
                   "distortion model: k1k2, k1k2p1p2k3 (default) or rational (k1..k6, p1, p2)");
   add_every_option(*cmd, args->every);
+  add_full_precision_flag(*cmd, args->full_precision);
   cmd->add_option("--ros", args->ros_file, "also write a ROS camera_info YAML file");
   cmd->add_option("--camera-name", args->camera_name, "camera_name in the ROS file");
   cmd->add_flag("--keep-outliers", args->keep_outliers,
@@ -65,7 +67,7 @@ void add_calibrate_command(CLI::App& app) {
               << coverage_image_path(outputs.camera_file).string();
     if (outputs.ros_file) std::cerr << ", " << outputs.ros_file->string();
     std::cerr << "\n";
-    std::cout << calibration_json(calibration).dump(2) << "\n";
+    std::cout << as_written(calibration_json(calibration), args->full_precision).dump(2) << "\n";
     const auto unreadable = calibration.detected.unreadable_frames.size();
     if (unreadable > 0) throw UnreadableFrames(static_cast<int>(unreadable));
   });

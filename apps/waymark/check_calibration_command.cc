@@ -24,6 +24,7 @@ void add_check_calibration_command(CLI::App& app) {
     std::string target;
     std::vector<std::string> inputs;
     int every = 1;
+    bool full_precision = false;
   };
   auto args = std::make_shared<Args>();
   CLI::App* cmd = app.add_subcommand(
@@ -33,6 +34,7 @@ void add_check_calibration_command(CLI::App& app) {
   add_checkerboard_target_option(*cmd, args->target);
   add_inputs_option(*cmd, args->inputs, /*live=*/false);
   add_every_option(*cmd, args->every);
+  add_full_precision_flag(*cmd, args->full_precision);
   cmd->callback([args] {
     const Checkerboard board = parse_checkerboard_spec(args->target);
     const Camera camera = load_camera(args->camera_file);
@@ -44,7 +46,7 @@ void add_check_calibration_command(CLI::App& app) {
         *source, camera, board, {}, [&](const DetectionProgress& p) { progress.show(p); });
     progress.end();
     write_calibration_check_report(std::cerr, check);
-    std::cout << calibration_check_json(check).dump(2) << "\n";
+    std::cout << as_written(calibration_check_json(check), args->full_precision).dump(2) << "\n";
     if (!check.unreadable_frames.empty()) {
       throw UnreadableFrames(static_cast<int>(check.unreadable_frames.size()));
     }

@@ -58,7 +58,7 @@ void run_checkerboard(FrameSource& source, const Checkerboard& board,
     if (csv) {
       csv->write_row(csv_row(report, corner_count, with_pose));
     } else {
-      json.write(to_json(report));
+      json.write(as_written(to_json(report), options.full_precision));
     }
   };
   int unreadable = 0;

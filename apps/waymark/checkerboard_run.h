@@ -21,6 +21,7 @@ struct CheckerboardRunOptions {
   std::optional<Camera> camera;  // set: solve the pose (waymark pose)
   bool smooth = false;           // temporal filter on the pose (needs camera)
   bool csv = false;              // CSV instead of JSON lines
+  bool full_precision = false;   // JSON numbers unrounded (as_written)
   std::optional<std::filesystem::path> annotate_dir;  // annotated frames go here
 };
 

@@ -4,6 +4,8 @@
 
 #include <iostream>
 
+#include <waymark/io/result_writer.h>
+
 namespace waymark::cli {
 
 CLI::Option* add_checkerboard_target_option(CLI::App& cmd, std::string& target, bool required) {
@@ -25,6 +27,16 @@ void add_inputs_option(CLI::App& cmd, std::vector<std::string>& inputs, bool liv
                  live ? "image files, folders, video files or camera:N"
                       : "image files, folders of images or video files")
       ->required();
+}
+
+void add_full_precision_flag(CLI::App& cmd, bool& full_precision) {
+  cmd.add_flag("--full-precision", full_precision,
+               "JSON numbers with every digit computed; by default rounded to 1e-4 px, 1e-6 m, "
+               "1e-6 s, 1e-4 degrees, 1e-3 ms and 1e-6 for rvec and quaternions");
+}
+
+nlohmann::json as_written(const nlohmann::json& record, bool full_precision) {
+  return full_precision ? record : rounded_by_unit(record);
 }
 
 void add_every_option(CLI::App& cmd, int& every) {

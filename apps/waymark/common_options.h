@@ -8,6 +8,7 @@
 #include <vector>
 
 #include <CLI/CLI.hpp>
+#include <nlohmann/json.hpp>
 
 #include <waymark/calib/view_detection.h>
 #include <waymark/core/error.h>
@@ -44,6 +45,12 @@ CLI::Option* add_checkerboard_target_option(CLI::App& cmd, std::string& target,
 void add_camera_option(CLI::App& cmd, std::string& camera_file);
 // `live` says whether camera:N makes sense for the command (not for calibration).
 void add_inputs_option(CLI::App& cmd, std::vector<std::string>& inputs, bool live);
+// --full-precision: JSON numbers as computed, instead of rounded to their unit's meaningful
+// digits (rounded_by_unit).
+void add_full_precision_flag(CLI::App& cmd, bool& full_precision);
+// The record as the user asked for it: rounded by unit unless full precision was asked for.
+nlohmann::json as_written(const nlohmann::json& record, bool full_precision);
+
 // --every N (use every N-th frame), shared by the commands that read many frames.
 void add_every_option(CLI::App& cmd, int& every);
 

@@ -27,6 +27,7 @@ void add_detect_command(CLI::App& app) {
     int threads = MarkerDetectorOptions{}.threads;
     std::vector<std::string> inputs;
     bool csv = false;
+    bool full_precision = false;
     std::string annotate_dir;
   };
   auto args = std::make_shared<Args>();
@@ -59,6 +60,7 @@ void add_detect_command(CLI::App& app) {
       ->needs(family);
   add_inputs_option(*cmd, args->inputs, /*live=*/true);
   cmd->add_flag("--csv", args->csv, "write CSV instead of JSON lines");
+  add_full_precision_flag(*cmd, args->full_precision);
   cmd->add_option("--annotate", args->annotate_dir,
                   "write each frame with numbered corners (and the board's centre or the "
                   "markers' ids) drawn into this folder");
@@ -74,6 +76,7 @@ void add_detect_command(CLI::App& app) {
       options.detector.decimation = args->decimation;
       options.detector.threads = args->threads;
       options.csv = args->csv;
+      options.full_precision = args->full_precision;
       if (!args->annotate_dir.empty()) options.annotate_dir = args->annotate_dir;
       run_markers(*source, options, std::cout);
       return;
@@ -82,6 +85,7 @@ void add_detect_command(CLI::App& app) {
     CheckerboardRunOptions options;
     options.target_spec = args->target;
     options.csv = args->csv;
+    options.full_precision = args->full_precision;
     if (!args->annotate_dir.empty()) options.annotate_dir = args->annotate_dir;
     run_checkerboard(*source, board, options, std::cout);
   });

@@ -33,12 +33,12 @@ void write_annotation(const std::filesystem::path& dir, const Frame& frame,
   write_annotated_frame(dir, frame, canvas);
 }
 
-void write_record(const MarkerFrameReport& report, JsonLinesWriter& json,
+void write_record(const MarkerFrameReport& report, bool full_precision, JsonLinesWriter& json,
                   std::optional<CsvWriter>& csv) {
   if (csv) {
     for (const auto& row : marker_csv_rows(report)) csv->write_row(row);
   } else {
-    json.write(to_json(report));
+    json.write(as_written(to_json(report), full_precision));
   }
 }
 
@@ -60,14 +60,14 @@ void run_markers(FrameSource& source, const MarkerRunOptions& options, std::ostr
     report.error = frame->error;
     if (!frame->error.empty()) {
       ++unreadable;
-      write_record(report, json, csv);
+      write_record(report, options.full_precision, json, csv);
       continue;
     }
     const auto start = std::chrono::steady_clock::now();
     report.markers = detector.detect(view_of(frame->gray));
     report.detect_ms =
         std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
-    write_record(report, json, csv);
+    write_record(report, options.full_precision, json, csv);
     if (options.annotate_dir) write_annotation(*options.annotate_dir, *frame, report);
   }
   if (unreadable > 0) throw UnreadableFrames(unreadable);

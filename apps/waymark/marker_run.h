@@ -14,6 +14,7 @@ namespace waymark::cli {
 struct MarkerRunOptions {
   MarkerDetectorOptions detector;
   bool csv = false;                                   // CSV instead of JSON lines
+  bool full_precision = false;                        // JSON numbers unrounded (as_written)
   std::optional<std::filesystem::path> annotate_dir;  // annotated frames go here
 };
 

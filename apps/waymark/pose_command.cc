@@ -23,6 +23,7 @@ void add_pose_command(CLI::App& app) {
     std::vector<std::string> inputs;
     bool csv = false;
     bool smooth = false;
+    bool full_precision = false;
     std::string annotate_dir;
   };
   auto args = std::make_shared<Args>();
@@ -32,6 +33,7 @@ void add_pose_command(CLI::App& app) {
   add_checkerboard_target_option(*cmd, args->target);
   add_inputs_option(*cmd, args->inputs, /*live=*/true);
   cmd->add_flag("--csv", args->csv, "write CSV instead of JSON lines");
+  add_full_precision_flag(*cmd, args->full_precision);
   cmd->add_flag("--smooth", args->smooth,
                 "filter the pose over time (removes jitter, follows motion; resets when lost)");
   cmd->add_option("--annotate", args->annotate_dir,
@@ -43,6 +45,7 @@ void add_pose_command(CLI::App& app) {
     options.camera = load_camera(args->camera_file);
     options.csv = args->csv;
     options.smooth = args->smooth;
+    options.full_precision = args->full_precision;
     if (!args->annotate_dir.empty()) options.annotate_dir = args->annotate_dir;
     const std::unique_ptr<FrameSource> source = open_frame_source(args->inputs, {});
     run_checkerboard(*source, board, options, std::cout);

@@ -89,6 +89,38 @@ TEST_F(CliTest, DetectOnRealPhotoPrintsOrderedCorners) {
   EXPECT_EQ(board["centre_px"].size(), 2u);
 }
 
+// Numbers are rounded to their unit's meaningful digits (1e-4 px, 1e-6 m) unless
+// --full-precision asks for every digit.
+TEST_F(CliTest, RecordsRoundNumbersByUnitUnlessFullPrecision) {
+  const std::string args = "--camera " + (kOpenCvData / "left_intrinsics.yml").string() +
+                           " --target checkerboard:9x6:25mm " + (kOpenCvData / "left01.jpg").string();
+  const CliRun rounded = run("pose " + args);
+  const CliRun full = run("pose --full-precision " + args);
+  ASSERT_EQ(rounded.exit_code, 0) << rounded.err;
+  ASSERT_EQ(full.exit_code, 0) << full.err;
+  const auto r = json_lines(rounded.out).at(0)["boards"].at(0);
+  const auto f = json_lines(full.out).at(0)["boards"].at(0);
+  const auto decimals_at_most = [](double value, double scale) {
+    return std::abs(value * scale - std::round(value * scale)) < 1e-6;
+  };
+  bool any_longer = false;
+  for (std::size_t i = 0; i < r["corners_px"].size(); ++i) {
+    for (int k = 0; k < 2; ++k) {
+      const double rv = r["corners_px"][i][k].get<double>();
+      const double fv = f["corners_px"][i][k].get<double>();
+      EXPECT_TRUE(decimals_at_most(rv, 1e4)) << rv;
+      EXPECT_NEAR(rv, fv, 0.5e-4 + 1e-12);
+      any_longer = any_longer || !decimals_at_most(fv, 1e4);
+    }
+  }
+  EXPECT_TRUE(any_longer) << "--full-precision keeps the digits beyond 1e-4 px";
+  for (int k = 0; k < 3; ++k) {
+    EXPECT_TRUE(decimals_at_most(r["tvec_m"][k].get<double>(), 1e6));
+    EXPECT_NEAR(r["tvec_m"][k].get<double>(), f["tvec_m"][k].get<double>(), 0.5e-6 + 1e-12);
+  }
+  EXPECT_LT(rounded.out.size(), full.out.size());
+}
+
 TEST_F(CliTest, PoseWithOpenCvCalibrationFileGivesPlausibleDistance) {
   const CliRun r = run("pose --camera " + (kOpenCvData / "left_intrinsics.yml").string() +
                        " --target checkerboard:9x6:25mm " + (kOpenCvData / "left01.jpg").string() +

@@ -2,6 +2,7 @@
 
 #include <charconv>
 #include <cmath>
+#include <string_view>
 #include <utility>
 
 #include <waymark/core/error.h>
@@ -28,6 +29,53 @@ std::string quoted_if_needed(const std::string& cell) {
 }
 
 }  // namespace
+
+namespace {
+
+// Decimals for numbers under `key`, or -1 to keep them as they are.
+int decimals_for_key(std::string_view key) {
+  if (key == "rvec" || key == "quaternion_wxyz") return 6;
+  const auto ends_with = [&](std::string_view suffix) { return key.ends_with(suffix); };
+  if (ends_with("_px") || ends_with("_deg")) return 4;
+  if (ends_with("_ms")) return 3;
+  if (ends_with("_m") || ends_with("_s")) return 6;
+  return -1;
+}
+
+void round_numbers(nlohmann::json& value, int decimals) {
+  if (value.is_number_float()) {
+    const double x = value.get<double>();
+    if (!std::isfinite(x)) return;
+    const double scale = std::pow(10.0, decimals);
+    const double rounded = std::round(x * scale) / scale;
+    value = rounded == 0 ? 0.0 : rounded;  // no "-0.0"
+  } else if (value.is_array()) {
+    for (nlohmann::json& element : value) round_numbers(element, decimals);
+  }
+}
+
+void round_members(nlohmann::json& value) {
+  if (value.is_object()) {
+    for (auto it = value.begin(); it != value.end(); ++it) {
+      const int decimals = decimals_for_key(it.key());
+      if (decimals >= 0 && !it.value().is_object()) {
+        round_numbers(it.value(), decimals);
+      } else {
+        round_members(it.value());
+      }
+    }
+  } else if (value.is_array()) {
+    for (nlohmann::json& element : value) round_members(element);
+  }
+}
+
+}  // namespace
+
+nlohmann::json rounded_by_unit(const nlohmann::json& record) {
+  nlohmann::json rounded = record;
+  round_members(rounded);
+  return rounded;
+}
 
 JsonLinesWriter::JsonLinesWriter(std::ostream& out, std::string name)
     : out_(out), name_(std::move(name)) {}

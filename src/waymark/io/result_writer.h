@@ -52,6 +52,14 @@ class CsvWriter {
   std::string name_;
 };
 
+// `record` with its numbers rounded to what their unit makes meaningful, so that a record fits on
+// a screen: the unit is read from the key, as waymark's field names carry it. Numbers under a
+// key ending in _px get 4 decimals (1e-4 px), _m and _s 6 (a micrometre, a microsecond), _deg 4,
+// _ms 3; under `rvec` (radians) and `quaternion_wxyz` 6. Arrays under such a key (corners_px:
+// [[x, y], ...]) are rounded throughout; numbers under any other key (counts, distortion
+// coefficients, grey levels) are kept as they are, as are non-finite numbers.
+nlohmann::json rounded_by_unit(const nlohmann::json& record);
+
 // The shortest text that reads back as exactly `value` ("0.1", "1e-07", "-3"), for CSV
 // cells; "nan", "inf" and "-inf" for non-finite values.
 std::string csv_number(double value);

@@ -1,5 +1,6 @@
 #include <waymark/io/result_writer.h>
 
+#include <cmath>
 #include <limits>
 #include <sstream>
 #include <string>
@@ -54,6 +55,42 @@ TEST(JsonLinesWriter, FailedStreamIsIoErrorNamingIt) {
   } catch (const IoError& e) {
     EXPECT_NE(std::string(e.what()).find("results.jsonl"), std::string::npos) << e.what();
   }
+}
+
+TEST(RoundedByUnit, RoundsByTheKeysUnitAndKeepsTheRest) {
+  const nlohmann::json record = {
+      {"time_s", 0.041708375041708375},
+      {"detect_ms", 1.23456789},
+      {"boards",
+       {{{"corners_px", {{100.123456789, 200.98765}, {-0.00001, 3.0}}},
+         {"tvec_m", {0.0123456789, -0.5, 1.0000004}},
+         {"rpy_deg", {179.99999, -12.345678, 0.5}},
+         {"rvec", {3.14159265358979, 0.0, -1e-9}},
+         {"quaternion_wxyz", {0.70710678118, 0.0, 0.70710678118, 0.0}},
+         {"corner_quality", {0.123456789}},
+         {"reprojection_rms_px", std::numeric_limits<double>::quiet_NaN()}}}},
+      {"frame", 7},
+      {"k1", -0.25023456789}};
+  const nlohmann::json r = rounded_by_unit(record);
+  EXPECT_EQ(r["time_s"].get<double>(), 0.041708);
+  EXPECT_EQ(r["detect_ms"].get<double>(), 1.235);
+  const nlohmann::json& board = r["boards"][0];
+  EXPECT_EQ(board["corners_px"][0][0].get<double>(), 100.1235);
+  EXPECT_EQ(board["corners_px"][0][1].get<double>(), 200.9877);
+  EXPECT_EQ(board["corners_px"][1][0].dump(), "0.0");  // rounded to zero, without a sign
+  EXPECT_EQ(board["tvec_m"][0].get<double>(), 0.012346);
+  EXPECT_EQ(board["tvec_m"][2].get<double>(), 1.0);
+  EXPECT_EQ(board["rpy_deg"][0].get<double>(), 180.0);
+  EXPECT_EQ(board["rpy_deg"][1].get<double>(), -12.3457);
+  EXPECT_EQ(board["rvec"][0].get<double>(), 3.141593);
+  EXPECT_EQ(board["quaternion_wxyz"][0].get<double>(), 0.707107);
+  // No unit in the name: kept as computed.
+  EXPECT_EQ(board["corner_quality"][0].get<double>(), 0.123456789);
+  EXPECT_EQ(r["k1"].get<double>(), -0.25023456789);
+  EXPECT_EQ(r["frame"].get<int>(), 7);
+  EXPECT_TRUE(std::isnan(board["reprojection_rms_px"].get<double>()));
+  // What a reader sees: short numbers.
+  EXPECT_EQ(r["boards"][0]["corners_px"].dump(), "[[100.1235,200.9877],[0.0,3.0]]");
 }
 
 TEST(CsvWriter, HeaderThenRowsWithQuoting) {
