@@ -16,6 +16,7 @@
 #include <waymark/core/camera.h>
 #include <waymark/core/error.h>
 #include <waymark/core/rigid3.h>
+#include <waymark/core/statistics.h>
 #include <waymark/io/frame_source.h>
 #include <waymark/sim/renderer.h>
 
@@ -99,11 +100,6 @@ class PoseErrors {
   }
 
  private:
-  static double median(std::vector<double> values) {
-    if (values.empty()) return std::nan("");
-    std::sort(values.begin(), values.end());
-    return values[values.size() / 2];
-  }
   static double max(const std::vector<double>& values) {
     return values.empty() ? std::nan("") : *std::max_element(values.begin(), values.end());
   }

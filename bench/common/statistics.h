@@ -4,10 +4,11 @@
 #include <string>
 #include <vector>
 
+#include <waymark/core/statistics.h>
+
 namespace waymark::bench {
 
-// The median (the mean of the middle two for an even count); NaN for no values.
-double median(std::vector<double> values);
+using waymark::median;  // the reports' medians: the middle value, of an even count the mean of two
 
 // `value` with `digits` decimals, or "-" for NaN (a cell that has no number).
 std::string fixed(double value, int digits);

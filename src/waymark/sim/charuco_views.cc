@@ -8,6 +8,7 @@
 
 #include <waymark/core/camera.h>
 #include <waymark/core/error.h>
+#include <waymark/core/units.h>
 #include <waymark/markers/family.h>
 #include <waymark/sim/internal/view_geometry.h>
 #include <waymark/sim/internal/view_randomness.h>
@@ -15,7 +16,6 @@
 namespace waymark {
 namespace {
 
-using sim_internal::deg_to_rad;
 using sim_internal::Draw;
 
 constexpr double kImageEdgeMarginPx = 2.0;

@@ -9,7 +9,9 @@
 
 #include <waymark/core/camera.h>
 #include <waymark/core/error.h>
+#include <waymark/core/plane_geometry.h>
 #include <waymark/core/rigid3.h>
+#include <waymark/core/units.h>
 #include <waymark/sim/internal/view_randomness.h>
 
 namespace waymark {
@@ -20,7 +22,6 @@ using sim_internal::Draw;
 constexpr int kPrintPxPerSquare = 10;  // texture resolution; nearest sampling keeps edges exact
 constexpr int kPosesPerDistance = 50;  // placements tried before a new distance/tilt is drawn
 
-double deg_to_rad(double deg) { return deg * std::numbers::pi / 180.0; }
 
 // Board facing the camera (its z toward the camera, its y up in the image), then turned in its
 // plane by `spin` and tilted by `tilt` about an axis in its plane at angle `axis`.
@@ -159,9 +160,6 @@ cv::Mat random_empty_view(const CheckerboardViewSpec& spec, std::uint64_t seed) 
 
 double min_square_width_px(const CheckerboardGrid& grid,
                            const std::vector<Eigen::Vector2d>& corners) {
-  const auto cross = [](const Eigen::Vector2d& u, const Eigen::Vector2d& v) {
-    return u.x() * v.y() - u.y() * v.x();
-  };
   double best = std::numeric_limits<double>::infinity();
   for (int row = 0; row + 1 < grid.rows; ++row) {
     for (int col = 0; col + 1 < grid.cols; ++col) {
@@ -170,7 +168,7 @@ double min_square_width_px(const CheckerboardGrid& grid,
       const Eigen::Vector2d& c = corners[(row + 1) * grid.cols + col + 1];
       const Eigen::Vector2d& d = corners[(row + 1) * grid.cols + col];
       // Area over the mean length of a pair of opposite sides: the distance between them.
-      const double area = 0.5 * std::abs(cross(c - a, d - b));
+      const double area = 0.5 * std::abs(cross2(c - a, d - b));
       const double width_across_ab_cd = area / (0.5 * ((b - a).norm() + (c - d).norm()));
       const double width_across_bc_da = area / (0.5 * ((c - b).norm() + (a - d).norm()));
       best = std::min({best, width_across_ab_cd, width_across_bc_da});

@@ -13,6 +13,7 @@
 
 #include <waymark/core/camera.h>
 #include <waymark/core/error.h>
+#include <waymark/core/units.h>
 #include <waymark/markers/family.h>
 #include <waymark/markers/marker_geometry.h>
 #include <waymark/markers/marker_print.h>
@@ -22,7 +23,6 @@
 namespace waymark {
 namespace {
 
-using sim_internal::deg_to_rad;
 using sim_internal::Draw;
 
 constexpr double kImageEdgeMarginPx = 2.0;

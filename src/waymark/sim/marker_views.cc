@@ -6,6 +6,7 @@
 #include <optional>
 #include <random>
 #include <set>
+#include <span>
 #include <string>
 
 #include <Eigen/Dense>
@@ -14,7 +15,9 @@
 #include <waymark/core/camera.h>
 #include <waymark/core/error.h>
 #include <waymark/core/homography.h>
+#include <waymark/core/plane_geometry.h>
 #include <waymark/core/rigid3.h>
+#include <waymark/core/units.h>
 #include <waymark/markers/marker_geometry.h>
 #include <waymark/markers/marker_print.h>
 #include <waymark/sim/internal/view_geometry.h>
@@ -24,7 +27,6 @@ namespace waymark {
 namespace {
 
 using Quad = std::array<Eigen::Vector2d, 4>;
-using sim_internal::deg_to_rad;
 using sim_internal::Draw;
 using sim_internal::draw_varied_conditions;
 
@@ -38,15 +40,11 @@ constexpr int kPlacementAttempts = 4000;
 constexpr double kOccluderPadCells = 0.5;
 constexpr double kMaxOccludedFraction = 0.3;
 
-double polygon_area(const std::vector<Eigen::Vector2d>& polygon) {
-  double twice = 0;
-  for (std::size_t i = 0, j = polygon.size() - 1; i < polygon.size(); j = i++) {
-    twice += polygon[j].x() * polygon[i].y() - polygon[i].x() * polygon[j].y();
-  }
-  return 0.5 * std::abs(twice);
+double polygon_area(std::span<const Eigen::Vector2d> polygon) {
+  return std::abs(signed_polygon_area(polygon));
 }
 
-double quad_area(const Quad& q) { return polygon_area({q.begin(), q.end()}); }
+double quad_area(const Quad& q) { return polygon_area(q); }
 
 // The homography of the printed square: (s, t) in units of its side from its top-left corner,
 // s along the top edge, t down the left edge, to image pixels.

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include <waymark/core/bilinear.h>
+#include <waymark/core/statistics.h>
 
 namespace waymark::internal {
 namespace {
@@ -22,14 +23,6 @@ constexpr int kMinCells = 2;
 // 3 px cells: quarters 0.5 to 0.9 px off on markers that decode cleanly; 0.5 px lost 4 of their
 // 26 markers). An occluder's corner moves the grid by more.
 constexpr double kMinTolerancePx = 1.0;
-
-// The median; of an even count the mean of the middle two (with two cells in a quarter, the larger
-// alone would reject a grid for one noisy edge).
-double median(std::vector<double> values) {
-  std::sort(values.begin(), values.end());
-  const std::size_t mid = values.size() / 2;
-  return values.size() % 2 == 1 ? values[mid] : 0.5 * (values[mid - 1] + values[mid]);
-}
 
 }  // namespace
 

@@ -6,6 +6,7 @@
 
 #include <opencv2/imgproc.hpp>
 
+#include <waymark/core/plane_geometry.h>
 #include <waymark/detect/internal/line_fit.h>
 
 namespace waymark::internal {
@@ -25,10 +26,6 @@ constexpr double kCloserScoreRatio = 1.05;
 constexpr int kMinCloserRunPoints = 32;
 
 Eigen::Vector2d to_vec(const cv::Point& p) { return Eigen::Vector2d(p.x, p.y); }
-
-double cross(const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
-  return a.x() * b.y() - a.y() * b.x();
-}
 
 // Indices (into the contour) of the four hull vertices spanning the largest quad, in contour
 // order.
@@ -74,7 +71,7 @@ std::optional<std::array<int, 4>> largest_inscribed_quad(std::span<const cv::Poi
           const Eigen::Vector2d pb = to_vec(contour[static_cast<std::size_t>(kept[b])]);
           const Eigen::Vector2d pc = to_vec(contour[static_cast<std::size_t>(kept[c])]);
           const Eigen::Vector2d pd = to_vec(contour[static_cast<std::size_t>(kept[d])]);
-          const double area = std::abs(cross(pc - pa, pd - pb));
+          const double area = std::abs(cross2(pc - pa, pd - pb));
           if (area > best_area) {
             best_area = area;
             best = {kept[a], kept[b], kept[c], kept[d]};
@@ -149,11 +146,7 @@ std::optional<Line2> robust_side_line(const std::vector<Eigen::Vector2d>& run) {
 
 }  // namespace
 
-double signed_area2(const Quad& quad) {
-  double sum = 0;
-  for (int k = 0; k < 4; ++k) sum += cross(quad[k], quad[(k + 1) % 4]);
-  return sum;
-}
+double signed_area2(const Quad& quad) { return 2 * signed_polygon_area(quad); }
 
 std::optional<Quad> fit_quad(std::span<const cv::Point> contour, std::span<const int> hull,
                              double min_side_px) {
@@ -193,7 +186,7 @@ std::optional<Quad> fit_quad(std::span<const cv::Point> contour, std::span<const
     const Eigen::Vector2d& b = quad[(k + 1) % 4];
     const Eigen::Vector2d& c = quad[(k + 2) % 4];
     if ((b - a).norm() < min_side_px) return std::nullopt;
-    if (cross(b - a, c - b) <= 0) return std::nullopt;
+    if (cross2(b - a, c - b) <= 0) return std::nullopt;
   }
   return quad;
 }

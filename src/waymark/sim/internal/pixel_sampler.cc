@@ -5,6 +5,8 @@
 #include <cmath>
 #include <limits>
 
+#include <waymark/core/plane_geometry.h>
+
 namespace waymark::sim_internal {
 namespace {
 
@@ -15,12 +17,8 @@ constexpr int kMaxGrid = 64;  // Scene::edge_supersample's upper bound
 
 using Vec2 = Eigen::Vector2d;
 
-double cross(const Vec2& a, const Vec2& b) { return a.x() * b.y() - a.y() * b.x(); }
-
 double polygon_area(const Vec2* points, int n) {
-  double twice = cross(points[n - 1], points[0]);
-  for (int i = 0; i + 1 < n; ++i) twice += cross(points[i], points[i + 1]);
-  return 0.5 * twice;
+  return signed_polygon_area({points, static_cast<std::size_t>(n)});
 }
 
 // Sutherland-Hodgman: keeps the part of polygon `in` left of (or on) the line a -> b.
@@ -30,8 +28,8 @@ int clip_left_of(const Vec2* in, int n, const Vec2& a, const Vec2& b, Vec2* out)
   for (int i = 0; i < n; ++i) {
     const Vec2& p = in[i];
     const Vec2& q = in[i + 1 < n ? i + 1 : 0];
-    const double dp = cross(edge, p - a);
-    const double dq = cross(edge, q - a);
+    const double dp = cross2(edge, p - a);
+    const double dq = cross2(edge, q - a);
     if (dp >= 0) out[m++] = p;
     if ((dp >= 0) != (dq >= 0)) out[m++] = p + (dp / (dp - dq)) * (q - p);
   }

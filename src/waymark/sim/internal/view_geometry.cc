@@ -4,10 +4,9 @@
 #include <cmath>
 #include <numbers>
 
-namespace waymark::sim_internal {
+#include <waymark/core/units.h>
 
-double deg_to_rad(double deg) { return deg * std::numbers::pi / 180.0; }
-double rad_to_deg(double rad) { return rad * 180.0 / std::numbers::pi; }
+namespace waymark::sim_internal {
 
 Eigen::Quaterniond facing_rotation(const Eigen::Vector3d& ray, double spin_rad, double tilt_rad,
                                    double axis_rad) {

@@ -9,9 +9,6 @@
 
 namespace waymark::sim_internal {
 
-double deg_to_rad(double deg);
-double rad_to_deg(double rad);
-
 // A target frame facing the camera along the line of sight `ray` (its z toward the camera, its
 // y up in the image), turned in its plane by `spin` and tilted by `tilt` about an in-plane axis
 // at angle `axis`, so the angle between its normal and the line of sight is `tilt` wherever it
