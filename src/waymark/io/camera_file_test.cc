@@ -229,7 +229,7 @@ TEST(LoadCamera, BinaryFileIsNamedAsSuchWithoutItsBytes) {
   TempFolder folder;
   const auto path = folder / "photo.yml";
   // A JPEG's first bytes: what a user gets by passing an image as --camera.
-  write_text(path, std::string("\xff\xd8\xff\xe0\x00\x10JFIF\x00\x01", 14));
+  write_text(path, std::string("\xff\xd8\xff\xe0\x00\x10JFIF\x00\x01", 12));
   try {
     load_camera(path);
     FAIL();

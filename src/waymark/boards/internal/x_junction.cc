@@ -137,7 +137,12 @@ WAYMARK_SIMD_CLONES std::optional<XJunction> IntegerRing::classify(const std::ui
   // it exceeds total / kRingSamples rounded down: exactly classify_ring's comparison, as the
   // samples and their mean are exact in double. Counted across the lanes: a lane differs from
   // the next (the last from the first) at each transition.
-  const Lanes above = fixed > static_cast<std::uint16_t>(total / kRingSamples);
+  // The mean spread over the lanes by hand: comparing with a scalar makes g++ promote it to int,
+  // which the sanitizer build refuses as a truncating conversion to the lanes.
+  const auto mean = static_cast<std::uint16_t>(total / kRingSamples);
+  Lanes mean_lanes;
+  for (int k = 0; k < kRingSamples; ++k) mean_lanes[k] = mean;
+  const Lanes above = fixed > mean_lanes;
   Lanes changes = (above ^ __builtin_shufflevector(above, above, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11,
                                                    12, 13, 14, 15, 0)) &
                   1;
