@@ -93,7 +93,8 @@ TEST_F(CliTest, DetectOnRealPhotoPrintsOrderedCorners) {
 // --full-precision asks for every digit.
 TEST_F(CliTest, RecordsRoundNumbersByUnitUnlessFullPrecision) {
   const std::string args = "--camera " + (kOpenCvData / "left_intrinsics.yml").string() +
-                           " --target checkerboard:9x6:25mm " + (kOpenCvData / "left01.jpg").string();
+                           " --target checkerboard:9x6:25mm " +
+                           (kOpenCvData / "left01.jpg").string();
   const CliRun rounded = run("pose " + args);
   const CliRun full = run("pose --full-precision " + args);
   ASSERT_EQ(rounded.exit_code, 0) << rounded.err;
@@ -289,7 +290,8 @@ TEST_F(CliTest, UnreadableFramesAreRecordedAndTheRunGoesOn) {
   EXPECT_TRUE(lines.at(3)["detected"].get<bool>());
 
   // One broken file alone: the same record, the same exit code.
-  const CliRun alone = run("detect --target checkerboard:9x6:25mm " + (folder / "b_cut.jpg").string());
+  const CliRun alone =
+      run("detect --target checkerboard:9x6:25mm " + (folder / "b_cut.jpg").string());
   EXPECT_EQ(alone.exit_code, 3) << alone.err;
   ASSERT_EQ(json_lines(alone.out).size(), 1u);
   EXPECT_TRUE(json_lines(alone.out)[0].contains("error"));
@@ -349,8 +351,8 @@ TEST_F(CliTest, UsageErrorsNameWhatTheUserTyped) {
   const std::vector<Case> cases = {
       {"detect --family apriltag_36h11 --threads 0 " + photo, "--threads: must be 1 to 256"},
       {"detect --family apriltag_36h11 --decimate 9 " + photo, "--decimate: must be 1 to 8"},
-      {"calibrate --target checkerboard:9x6:25mm --every 0 -o " + (dir_ / "c.yml").string() +
-           " " + photo,
+      {"calibrate --target checkerboard:9x6:25mm --every 0 -o " + (dir_ / "c.yml").string() + " " +
+           photo,
        "--every: must be at least 1"},
       {"check-calibration --camera " + camera + " --target checkerboard:9x6:25mm --every -2 " +
            photo,

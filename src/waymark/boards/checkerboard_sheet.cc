@@ -42,8 +42,8 @@ bool fits(const Paper& paper, const SheetContent& content) {
 // bound of the squares alone is the largest.
 double largest_fitting_square_m(const CheckerboardGrid& grid, const Paper& paper) {
   const double long_side_m = std::max(paper.width_m, paper.height_m) - 2 * kPaperMarginM;
-  const double squares_with_margins = std::min(grid.cols, grid.rows) + 1 +
-                                      2 * kCheckerboardSheetMarginSquares;
+  const double squares_with_margins =
+      std::min(grid.cols, grid.rows) + 1 + 2 * kCheckerboardSheetMarginSquares;
   for (int tenths_mm = static_cast<int>(long_side_m / squares_with_margins * 1e4); tenths_mm > 0;
        --tenths_mm) {
     if (fits(paper, sheet_content(grid, tenths_mm * 1e-4))) return tenths_mm * 1e-4;
@@ -66,20 +66,19 @@ CheckerboardSheet checkerboard_sheet(const Checkerboard& board, const Paper& pap
   const double content_width_m = content.width_m();
   if (!fits(paper, content)) {
     const double largest_m = largest_fitting_square_m(board.grid(), paper);
-    const std::string size = std::to_string(board.grid().cols) + "x" +
-                             std::to_string(board.grid().rows);
+    const std::string size =
+        std::to_string(board.grid().cols) + "x" + std::to_string(board.grid().rows);
     throw InvalidArgument(
         "checkerboard " + board.grid().describe() + " of " + format_length(square_m) +
         " squares with its margin and label needs " + format_length(content.width_m()) + " x " +
-        format_length(content.height_m()) + ", more than " + paper.name + " paper holds inside its " +
-        format_length(kPaperMarginM) + " margins" +
+        format_length(content.height_m()) + ", more than " + paper.name +
+        " paper holds inside its " + format_length(kPaperMarginM) + " margins" +
         (largest_m > 0 ? "; the largest square of this grid that fits is " +
                              format_length(largest_m) + " (checkerboard:" + size + ":" +
                              format_length(largest_m) + "), or use --page fit"
                        : "; use --page fit"));
   }
-  const PagePlacement placement =
-      place_on_paper(paper, content_width_m, content.height_m(), label);
+  const PagePlacement placement = place_on_paper(paper, content_width_m, content.height_m(), label);
 
   CheckerboardSheet sheet;
   sheet.page.width_m = placement.page_width_m;

@@ -16,8 +16,8 @@ TEST(PlaneGeometry, CrossIsPositiveForACounterClockwiseTurn) {
 
 TEST(PlaneGeometry, SignedAreaOfPolygons) {
   // A 2 x 3 rectangle, counter-clockwise in x-right y-up axes, then the other way round.
-  const std::array<Eigen::Vector2d, 4> rectangle = {
-      Eigen::Vector2d(0, 0), Eigen::Vector2d(2, 0), Eigen::Vector2d(2, 3), Eigen::Vector2d(0, 3)};
+  const std::array<Eigen::Vector2d, 4> rectangle = {Eigen::Vector2d(0, 0), Eigen::Vector2d(2, 0),
+                                                    Eigen::Vector2d(2, 3), Eigen::Vector2d(0, 3)};
   EXPECT_DOUBLE_EQ(signed_polygon_area(rectangle), 6.0);
   const std::array<Eigen::Vector2d, 4> reversed = {rectangle[3], rectangle[2], rectangle[1],
                                                    rectangle[0]};

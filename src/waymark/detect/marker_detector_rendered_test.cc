@@ -84,7 +84,8 @@ TEST(MarkerDetectorRendered, TinyMarkersAreReadFromTheSegmentationAndFittedToThe
   spec.min_side_px = 10;
   spec.max_side_px = 12;
   Score total;
-  for (const std::uint64_t seed : {341u, 342u, 343u, 344u}) total += score_views(spec, kViews, seed);
+  for (const std::uint64_t seed : {341u, 342u, 343u, 344u})
+    total += score_views(spec, kViews, seed);
   expect_score("10-12 px, seeds 341-344", total, 0.79, 0.04);
 }
 

@@ -57,9 +57,10 @@ Camera load_camera(const std::filesystem::path& path) {
     throw IoError(internal::camera_file_prefix(path) + "is a folder, not a camera file");
   }
   if (looks_binary(path)) {
-    throw FormatError(internal::camera_file_prefix(path) +
-                  "is not a text file (an image?); a camera file is OpenCV YAML/XML/JSON or ROS "
-                  "camera_info YAML");
+    throw FormatError(
+        internal::camera_file_prefix(path) +
+        "is not a text file (an image?); a camera file is OpenCV YAML/XML/JSON or ROS "
+        "camera_info YAML");
   }
   return looks_like_opencv_file_storage(path) ? internal::load_camera_opencv(path)
                                               : internal::load_camera_ros(path);

@@ -106,8 +106,8 @@ TEST(FrameSource, TruncatedJpegIsDamagedNotAPicture) {
   std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
   std::ofstream(folder / "cut.jpg", std::ios::binary) << bytes.substr(0, 2048);
   std::ofstream(folder / "whole.jpg", std::ios::binary) << bytes;
-  const std::vector<Frame> frames =
-      read_all(*open_frame_source({(folder / "cut.jpg").string(), (folder / "whole.jpg").string()}));
+  const std::vector<Frame> frames = read_all(
+      *open_frame_source({(folder / "cut.jpg").string(), (folder / "whole.jpg").string()}));
   ASSERT_EQ(frames.size(), 2u);
   EXPECT_NE(frames[0].error.find("damaged"), std::string::npos) << frames[0].error;
   EXPECT_NE(frames[0].error.find("Premature end of JPEG file"), std::string::npos)

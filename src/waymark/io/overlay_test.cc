@@ -128,9 +128,10 @@ cv::Mat axes_corridor(const Camera& camera, const Rigid3& camera_from_target, do
       const Eigen::Vector3d in_target = Eigen::Vector3d::Unit(axis) * (length_m * i / samples);
       const std::optional<Eigen::Vector2d> px = camera.project(camera_from_target * in_target);
       if (!px || !px->allFinite() || px->cwiseAbs().maxCoeff() > 1e5) continue;
-      cv::circle(corridor, cv::Point(static_cast<int>(std::lround(px->x())),
-                                     static_cast<int>(std::lround(px->y()))),
-                 3, cv::Scalar(255), cv::FILLED);
+      cv::circle(
+          corridor,
+          cv::Point(static_cast<int>(std::lround(px->x())), static_cast<int>(std::lround(px->y()))),
+          3, cv::Scalar(255), cv::FILLED);
     }
   }
   return corridor;

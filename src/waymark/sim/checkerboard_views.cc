@@ -22,7 +22,6 @@ using sim_internal::Draw;
 constexpr int kPrintPxPerSquare = 10;  // texture resolution; nearest sampling keeps edges exact
 constexpr int kPosesPerDistance = 50;  // placements tried before a new distance/tilt is drawn
 
-
 // Board facing the camera (its z toward the camera, its y up in the image), then turned in its
 // plane by `spin` and tilted by `tilt` about an axis in its plane at angle `axis`.
 Eigen::Quaterniond board_rotation(double spin_rad, double tilt_rad, double axis_rad) {

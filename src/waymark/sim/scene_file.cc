@@ -57,8 +57,9 @@ Camera parse_camera(const YamlFields& f, const YAML::Node& node) {
     }
   }
   if (static_cast<double>(width) * height > kMaxImagePixels) {
-    f.fail(node, "camera", "an image of " + std::to_string(width) + "x" + std::to_string(height) +
-                               " px is larger than the renderer draws (100 megapixels)");
+    f.fail(node, "camera",
+           "an image of " + std::to_string(width) + "x" + std::to_string(height) +
+               " px is larger than the renderer draws (100 megapixels)");
   }
   return at_line(f, node, "camera", [&] { return Camera(fx, fy, cx, cy, width, height, d); });
 }

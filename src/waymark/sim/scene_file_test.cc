@@ -160,9 +160,8 @@ TEST(SceneFile, InvalidYamlNamesTheLine) {
 }
 
 TEST(SceneFile, ImagesBeyondTheRenderersLimitAreRefused) {
-  const std::string huge =
-      replaced(replaced(kSmallScene, "  width: 160", "  width: 20000"), "  height: 120",
-               "  height: 20000");
+  const std::string huge = replaced(replaced(kSmallScene, "  width: 160", "  width: 20000"),
+                                    "  height: 120", "  height: 20000");
   const std::string message = format_error(huge);
   EXPECT_NE(message.find("larger than the renderer draws"), std::string::npos) << message;
 }
