@@ -5,6 +5,7 @@ set -euo pipefail
 
 packages=(
   build-essential cmake pkg-config clang-format
+  python3                  # markers/tables/generate_tables.py and its ctest check
   libopencv-dev            # core, imgproc, imgcodecs, videoio, calib3d
   libeigen3-dev
   libcli11-dev

@@ -13,4 +13,14 @@ if(WAYMARK_BUILD_TESTS)
   waymark_add_test(markers marker_print_test.cc DEPENDS opencv_imgproc)
   waymark_add_test(markers marker_spec_test.cc)
   waymark_add_test(markers marker_sheet_test.cc DEPENDS opencv_aruco)
+  # The committed tables must be exactly what the generator writes from data/dictionaries: fails
+  # when a table is edited by hand or a dictionary changes without regenerating.
+  find_package(Python3 COMPONENTS Interpreter)
+  if(Python3_Interpreter_FOUND)
+    add_test(NAME markers/generate_tables
+             COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/tables/generate_tables.py
+                     --check)
+  else()
+    message(STATUS "markers/generate_tables is off: no Python 3 interpreter found")
+  endif()
 endif()

@@ -1,13 +1,17 @@
 #!/usr/bin/env python3
 """Writes the C++ marker tables of src/waymark/markers/tables/ from the dictionaries JSON.
 
-Usage: generate_tables.py [DICTIONARIES_FOLDER]
+Usage: generate_tables.py [--check] [DICTIONARIES_FOLDER]
 
 DICTIONARIES_FOLDER holds the schema_version 1 files described by its README.md (default:
-shared/data/dictionaries beside the repository clone). Writes, next to this script, one
-<family>.cc per family, registry.cc (the list of all families) and tables.cmake (the list of
-sources for CMake). Output depends only on the input files, so a second run gives identical
-bytes. Standard library only.
+data/dictionaries at the repository root). Writes, next to this script, one <family>.cc per
+family, registry.cc (the list of all families) and tables.cmake (the list of sources for CMake).
+Output depends only on the input files, so a second run gives identical bytes. Standard library
+only.
+
+--check writes nothing: it exits with status 1, naming the files, when any file next to this
+script differs from what would be written (a table edited by hand, or a dictionary or the
+generator changed without regenerating). ctest runs it as markers/generate_tables.
 
 Every family is reduced to one layout description shared by ArUco and AprilTag: a square grid
 of grid_cells x grid_cells cells (the printed square, quiet zone excluded), a cell map of fixed
@@ -20,7 +24,7 @@ import os
 import sys
 
 HERE = os.path.dirname(os.path.abspath(__file__))
-DEFAULT_SOURCE = os.path.normpath(os.path.join(HERE, "../../../../../shared/data/dictionaries"))
+DEFAULT_SOURCE = os.path.normpath(os.path.join(HERE, "../../../../data/dictionaries"))
 
 # waymark family name (grammar in markers/family.h) <- dictionaries file name, in the order
 # marker_family_names() lists them. OpenCV's DICT_APRILTAG_* files are deliberately absent:
@@ -305,28 +309,47 @@ def write_if_changed(path, text):
     os.replace(temporary, path)
 
 
+def differs(path, text):
+    if not os.path.exists(path):
+        return True
+    with open(path, "rb") as f:
+        return f.read() != text.encode("ascii")
+
+
 def main(argv):
-    if len(argv) > 2 or (len(argv) == 2 and argv[1] in ("-h", "--help")):
+    args = argv[1:]
+    check = "--check" in args
+    args = [a for a in args if a != "--check"]
+    if len(args) > 1 or (args and args[0].startswith("-")):
         print(__doc__)
         return 2
-    folder = argv[1] if len(argv) == 2 else DEFAULT_SOURCE
+    folder = args[0] if args else DEFAULT_SOURCE
     if not os.path.isdir(folder):
         print(f"error: dictionaries folder {folder} not found; pass it as the first argument",
               file=sys.stderr)
         return 1
     try:
-        sources = {}
+        outputs = {}
         for name, file_stem in FAMILIES:
             d, codes, layout = load_family(folder, file_stem)
-            sources[name] = family_source(name, file_stem, d, codes, layout)
+            outputs[name + ".cc"] = family_source(name, file_stem, d, codes, layout)
     except (TableError, OSError, KeyError, ValueError) as error:
         print(f"error: {error}", file=sys.stderr)
         return 1
     names = [name for name, _ in FAMILIES]
-    for name in names:
-        write_if_changed(os.path.join(HERE, name + ".cc"), sources[name])
-    write_if_changed(os.path.join(HERE, "registry.cc"), registry_source(names))
-    write_if_changed(os.path.join(HERE, "tables.cmake"), cmake_source(names))
+    outputs["registry.cc"] = registry_source(names)
+    outputs["tables.cmake"] = cmake_source(names)
+    if check:
+        stale = [f for f, text in outputs.items() if differs(os.path.join(HERE, f), text)]
+        if stale:
+            print(f"error: not what generate_tables.py writes from {folder}: "
+                  f"{', '.join(stale)} in {HERE}; do not edit the tables by hand: run "
+                  "generate_tables.py and commit its output", file=sys.stderr)
+            return 1
+        print(f"{len(outputs)} generated files in {HERE} match {folder}")
+        return 0
+    for file_name, text in outputs.items():
+        write_if_changed(os.path.join(HERE, file_name), text)
     print(f"wrote {len(names)} family tables to {HERE}")
     return 0
 
