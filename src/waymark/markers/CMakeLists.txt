@@ -13,6 +13,18 @@ if(WAYMARK_BUILD_TESTS)
   waymark_add_test(markers marker_print_test.cc DEPENDS opencv_imgproc)
   waymark_add_test(markers marker_spec_test.cc)
   waymark_add_test(markers marker_sheet_test.cc DEPENDS opencv_aruco)
+  # Peers, in the comparison test only (DESIGN.md): OpenCV's aruco module (Debian
+  # libopencv-contrib-dev) and AprilTag 3 (libapriltag-dev; Debian puts image_u8_destroy in
+  # apriltag-utils). Without them the test is off and everything else builds as before.
+  find_package(OpenCV QUIET OPTIONAL_COMPONENTS aruco)
+  find_package(apriltag 3 CONFIG QUIET)
+  if(OpenCV_aruco_FOUND AND apriltag_FOUND)
+    waymark_add_test(markers family_peer_tables_test.cc
+                     DEPENDS opencv_aruco apriltag::apriltag apriltag::apriltag-utils)
+  else()
+    message(STATUS "markers/family_peer_tables_test is off: it needs OpenCV's aruco module "
+                   "(libopencv-contrib-dev) and AprilTag 3 (libapriltag-dev)")
+  endif()
   # The committed tables must be exactly what the generator writes from data/dictionaries: fails
   # when a table is edited by hand or a dictionary changes without regenerating.
   find_package(Python3 COMPONENTS Interpreter)
