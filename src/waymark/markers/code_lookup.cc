@@ -3,6 +3,7 @@
 #include <string>
 
 #include <waymark/core/error.h>
+#include <waymark/markers/internal/hamming_index.h>
 #include <waymark/markers/internal/turned_codes.h>
 
 namespace waymark {
@@ -17,8 +18,13 @@ CodeLookup::CodeLookup(const MarkerFamily& family, int max_bits)
         " (the family's (min_hamming - 1) / 2 with min_hamming " +
         std::to_string(family.min_hamming()) + "), beyond which a code can be nearer a wrong id");
   }
-  index_ = internal::HammingIndex(internal::turned_codes(family), family.bit_count(), max_bits_);
+  index_ = std::make_unique<const internal::HammingIndex>(internal::turned_codes(family),
+                                                          family.bit_count(), max_bits_);
 }
+
+CodeLookup::~CodeLookup() = default;
+CodeLookup::CodeLookup(CodeLookup&&) noexcept = default;
+CodeLookup& CodeLookup::operator=(CodeLookup&&) noexcept = default;
 
 std::optional<CodeMatch> CodeLookup::find(std::uint64_t sampled_code) const {
   const int bits = family_->bit_count();
@@ -28,7 +34,7 @@ std::optional<CodeMatch> CodeLookup::find(std::uint64_t sampled_code) const {
   }
   // Entries are numbered by (id, rotation), so among equal distances the smaller id wins.
   const std::optional<internal::HammingIndex::Nearest> nearest =
-      index_.nearest(sampled_code, max_bits_);
+      index_->nearest(sampled_code, max_bits_);
   if (!nearest) return std::nullopt;
   return CodeMatch{static_cast<int>(nearest->entry / 4), static_cast<int>(nearest->entry % 4),
                    nearest->distance};

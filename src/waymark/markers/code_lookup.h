@@ -7,18 +7,21 @@
 // (MarkerFamily::read_code). If the marker appears turned by r quarter turns counter-clockwise,
 // the sampled code is family.rotate(family.code(id), r); the lookup returns that id and r.
 //
-// Speed: every code is stored in its four rotations and found by multi-index hashing
-// (internal/hamming_index.h).
+// Speed: every code is stored in its four rotations and found by multi-index hashing (the
+// index lives in markers/internal/, behind a pointer, so this header needs none of it).
 
 #include <array>
 #include <cstdint>
+#include <memory>
 #include <optional>
-#include <vector>
 
 #include <waymark/markers/family.h>
-#include <waymark/markers/internal/hamming_index.h>
 
 namespace waymark {
+
+namespace internal {
+class HammingIndex;
+}
 
 struct CodeMatch {
   int id = 0;
@@ -42,6 +45,9 @@ class CodeLookup {
   // MiB, some tens of milliseconds), so build one per family and bound and reuse it; find() is
   // const and safe to call from several threads.
   explicit CodeLookup(const MarkerFamily& family, int max_bits = kCorrectable);
+  ~CodeLookup();
+  CodeLookup(CodeLookup&&) noexcept;
+  CodeLookup& operator=(CodeLookup&&) noexcept;
 
   // The (id, rotation) whose code is nearest to `sampled_code`, if it lies within max_bits().
   // Within max_correctable_bits() the nearest one is unique. Only for a family with min_hamming 0
@@ -56,8 +62,9 @@ class CodeLookup {
  private:
   const MarkerFamily* family_;
   int max_bits_;
-  // Entry e is code id e / 4 turned by e % 4 quarter turns.
-  internal::HammingIndex index_;
+  // Entry e is code id e / 4 turned by e % 4 quarter turns. Allocated once by the constructor;
+  // find() pays one indirection, no allocation.
+  std::unique_ptr<const internal::HammingIndex> index_;
 };
 
 // The quad's corners (clockwise on screen, the first assumed top-left when sampling) reordered to

@@ -6,9 +6,21 @@
 #include <string>
 
 #include <waymark/core/error.h>
+#include <waymark/markers/internal/hamming_index.h>
 #include <waymark/markers/internal/turned_codes.h>
 
 namespace waymark {
+
+struct ForeignCodes::Group {
+  struct Entry {
+    const MarkerFamily* family = nullptr;
+    int id = 0;
+  };
+  // index.code(e) is the extended code of entries[e]'s print.
+  internal::HammingIndex index;
+  std::vector<Entry> entries;
+};
+
 namespace {
 
 // What `seer`'s sampler reads from an ideal print of `printed` whose border square it takes for
@@ -141,7 +153,7 @@ ForeignCodes::ForeignCodes(const MarkerFamily& family, int planned_distance)
   struct Print {
     std::uint64_t code;
     ReferenceColours references;
-    Entry entry;
+    Group::Entry entry;
   };
   std::array<std::vector<Print>, 2> prints;  // same scale, other scale
   for (const std::string_view name : marker_family_names()) {
@@ -156,7 +168,7 @@ ForeignCodes::ForeignCodes(const MarkerFamily& family, int planned_distance)
       settle_either_cells(family, references);
       if (references == own_references_ && own.nearest(code, 0)) continue;  // the same marker
       prints[other_scale ? 1 : 0].push_back(
-          Print{code, references, Entry{&other, static_cast<int>(e / 4)}});
+          Print{code, references, Group::Entry{&other, static_cast<int>(e / 4)}});
     }
   }
   // Reference cells where the prints differ among themselves become bits of the indexed codes;
@@ -181,6 +193,7 @@ ForeignCodes::ForeignCodes(const MarkerFamily& family, int planned_distance)
                       " reference cells, more than a 64-bit code holds beside its " +
                       std::to_string(family.bit_count()) + " data bits");
   }
+  groups_.resize(prints.size());
   for (std::size_t g = 0; g < groups_.size(); ++g) {
     std::vector<std::uint64_t> codes;
     codes.reserve(prints[g].size());
@@ -191,6 +204,10 @@ ForeignCodes::ForeignCodes(const MarkerFamily& family, int planned_distance)
     groups_[g].index = internal::HammingIndex(std::move(codes), code_bits, planned_distance);
   }
 }
+
+ForeignCodes::~ForeignCodes() = default;
+ForeignCodes::ForeignCodes(ForeignCodes&&) noexcept = default;
+ForeignCodes& ForeignCodes::operator=(ForeignCodes&&) noexcept = default;
 
 std::uint64_t ForeignCodes::extended_code(std::uint64_t code,
                                           const ReferenceColours& references) const {
@@ -219,7 +236,7 @@ std::optional<ForeignMatch> ForeignCodes::rival(std::uint64_t sampled_code,
     if (!nearest) continue;
     const int distance = nearest->distance + shared_mismatch;
     if (!best || distance < best->distance) {
-      const Entry& entry = groups_[g].entries[nearest->entry];
+      const Group::Entry& entry = groups_[g].entries[nearest->entry];
       best = ForeignMatch{entry.family, entry.id, distance};
     }
   }

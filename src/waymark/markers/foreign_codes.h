@@ -25,14 +25,12 @@
 // taken as a rival when it explains the cells strictly better, since a cell-centre sample alone
 // cannot tell a marker from a pattern at another scale that happens to coincide with it.
 
-#include <array>
 #include <bitset>
 #include <cstdint>
 #include <optional>
 #include <vector>
 
 #include <waymark/markers/family.h>
-#include <waymark/markers/internal/hamming_index.h>
 
 namespace waymark {
 
@@ -64,6 +62,9 @@ class ForeignCodes {
   // reversed-border families (their big sets share border squares, up to 270 000 prints and 10
   // MiB). The family must outlive it; rival() is const and thread-safe.
   ForeignCodes(const MarkerFamily& family, int planned_distance);
+  ~ForeignCodes();
+  ForeignCodes(ForeignCodes&&) noexcept;
+  ForeignCodes& operator=(ForeignCodes&&) noexcept;
 
   // The foreign print that explains the sampled cells (data code in `family`'s bit order, as
   // sampled with the quad's first corner as top-left, and the colours on its reference cells,
@@ -78,15 +79,8 @@ class ForeignCodes {
   std::size_t size() const;
 
  private:
-  struct Entry {
-    const MarkerFamily* family = nullptr;
-    int id = 0;
-  };
-  // Prints of one scale: index.code(e), the extended code of entries[e]'s print.
-  struct Group {
-    internal::HammingIndex index;
-    std::vector<Entry> entries;
-  };
+  // Prints of one scale and their index (markers/internal/, so defined in the .cc).
+  struct Group;
   // The data code followed by the colours of the varying reference cells, one bit each: the
   // Hamming distance between two of them is the number of cells that tell their prints apart,
   // but for the reference cells where every foreign print shows the same colour.
@@ -100,8 +94,8 @@ class ForeignCodes {
   std::vector<std::size_t> varying_references_;
   ReferenceColours varying_mask_;
   ReferenceColours common_references_;
-  // Prints at the family's scale, and at another (rivals only when strictly closer).
-  std::array<Group, 2> groups_;
+  // Prints at the family's scale, and at another (rivals only when strictly closer): two.
+  std::vector<Group> groups_;
 };
 
 }  // namespace waymark
