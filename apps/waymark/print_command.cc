@@ -1,7 +1,7 @@
 // waymark print --target SPEC -o FILE [--ids LIST] [--page fit|a4|letter] [--dpi N]: writes a
 // marker, a sheet of markers or a checkerboard at exact physical size as SVG, PDF or PNG (chosen
-// by FILE's extension). The layouts are documented in markers/marker_sheet.h and
-// boards/checkerboard_sheet.h, the formats in io/vector_page.h.
+// by FILE's extension). The layouts are documented in print/marker_sheet.h and
+// print/checkerboard_sheet.h, the formats in print/vector_page.h.
 
 #include <iostream>
 #include <memory>
@@ -9,14 +9,14 @@
 #include <string_view>
 #include <vector>
 
-#include <waymark/boards/checkerboard_sheet.h>
 #include <waymark/boards/target_spec.h>
 #include <waymark/core/error.h>
 #include <waymark/core/units.h>
-#include <waymark/io/vector_page.h>
 #include <waymark/markers/family.h>
-#include <waymark/markers/marker_sheet.h>
 #include <waymark/markers/marker_spec.h>
+#include <waymark/print/checkerboard_sheet.h>
+#include <waymark/print/marker_sheet.h>
+#include <waymark/print/vector_page.h>
 
 #include "commands.h"
 #include "common_options.h"

@@ -1,7 +1,6 @@
 waymark_add_module(boards
   SOURCES checkerboard.cc checkerboard_centre.cc target_spec.cc
           charuco_print.cc
-          checkerboard_sheet.cc
           checkerboard_detector.cc
           internal/binomial_blur.cc
           internal/board_orientation.cc
@@ -11,13 +10,11 @@ waymark_add_module(boards
           internal/point_buckets.cc
           internal/saddle_candidates.cc
           internal/x_junction.cc
-  DEPENDS waymark_core waymark_markers opencv_imgproc
-          waymark_io)
+  DEPENDS waymark_core waymark_markers opencv_imgproc)
 
 if(WAYMARK_BUILD_TESTS)
   waymark_add_test(boards checkerboard_test.cc)
   waymark_add_test(boards checkerboard_centre_test.cc)
-  waymark_add_test(boards checkerboard_sheet_test.cc)
   waymark_add_test(boards charuco_print_test.cc DEPENDS opencv_aruco)
   waymark_add_test(boards checkerboard_detector_test.cc DEPENDS waymark_sim)
   waymark_add_test(boards internal/binomial_blur_test.cc DEPENDS opencv_imgproc)

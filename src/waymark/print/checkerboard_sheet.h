@@ -1,5 +1,5 @@
 #pragma once
-// A printable page (io/vector_page.h) of a checkerboard at exact size.
+// A printable page (vector_page.h) of a checkerboard at exact size.
 //
 // Layout: the (COLS+1) x (ROWS+1) squares of side square_m with the top-left square black
 // (Checkerboard::print's convention), a white margin of one square on every side (detectors need
@@ -10,7 +10,7 @@
 // (portrait if it fits, else landscape).
 
 #include <waymark/boards/checkerboard.h>
-#include <waymark/io/vector_page.h>
+#include <waymark/print/vector_page.h>
 
 namespace waymark {
 

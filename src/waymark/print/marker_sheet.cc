@@ -1,4 +1,4 @@
-#include <waymark/markers/marker_sheet.h>
+#include <waymark/print/marker_sheet.h>
 
 #include <algorithm>
 #include <charconv>

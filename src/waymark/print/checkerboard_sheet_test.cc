@@ -1,4 +1,4 @@
-#include <waymark/boards/checkerboard_sheet.h>
+#include <waymark/print/checkerboard_sheet.h>
 
 #include <cmath>
 #include <string>

@@ -1,5 +1,5 @@
 #pragma once
-// A printable page (io/vector_page.h) of one or several markers of a family, at exact size.
+// A printable page (vector_page.h) of one or several markers of a family, at exact size.
 //
 // Layout. Every marker gets a slot: its printed square of side_m (the marker size, family.h),
 // the white quiet zone around it, then a band of kLabelBandM holding its label ("aruco_4x4_50
@@ -16,9 +16,9 @@
 #include <string_view>
 #include <vector>
 
-#include <waymark/io/vector_page.h>
 #include <waymark/markers/family.h>
 #include <waymark/markers/marker_print.h>
+#include <waymark/print/vector_page.h>
 
 namespace waymark {
 
@@ -59,7 +59,8 @@ MarkerSheet marker_sheet(const MarkerFamily& family, std::span<const int> ids,
 // the printed square (ArUco, classic AprilTag) the one length, "50mm"; for the reversed-border
 // families both, "90mm (AprilTag size 50mm)" for apriltag_41h12 printed with `side_m` 0.09, so
 // whoever measures the tag AprilTag's way reads the number they expect beside the one waymark
-// means (short, so that labels do not widen the slots of small markers). Throws InvalidArgument unless side_m is positive and finite.
+// means (short, so that labels do not widen the slots of small markers). Throws InvalidArgument
+// unless side_m is positive and finite.
 std::string marker_size_text(const MarkerFamily& family, double side_m);
 
 // Parses an id list as typed on the command line: comma-separated ids and inclusive ranges,

@@ -1,4 +1,4 @@
-#include <waymark/markers/marker_sheet.h>
+#include <waymark/print/marker_sheet.h>
 
 #include <algorithm>
 #include <cmath>
@@ -196,8 +196,7 @@ TEST(MarkerSheet, LabelsOfReversedBordersStateBothSides) {
   const std::vector<int> ids = {0};
   const MarkerSheet tag41 = marker_sheet(marker_family("apriltag_41h12"), ids, options_for(0.090));
   ASSERT_EQ(tag41.page.labels.size(), 1u);
-  EXPECT_EQ(tag41.page.labels[0].text,
-            "apriltag_41h12 id 0, 90mm (AprilTag size 50mm)");
+  EXPECT_EQ(tag41.page.labels[0].text, "apriltag_41h12 id 0, 90mm (AprilTag size 50mm)");
   // The wider label widens the slot, and still sits below the quiet zone.
   EXPECT_GE(tag41.page.width_m,
             estimated_text_width_m(tag41.page.labels[0].text, kLabelFontSizeM) - 1e-12);
@@ -210,10 +209,8 @@ TEST(MarkerSheet, LabelsOfReversedBordersStateBothSides) {
 }
 
 TEST(MarkerSizeText, GivesBothMeasuresOnlyWhereTheyDiffer) {
-  EXPECT_EQ(marker_size_text(marker_family("apriltag_41h12"), 0.09),
-            "90mm (AprilTag size 50mm)");
-  EXPECT_EQ(marker_size_text(marker_family("apriltag_52h13"), 0.1),
-            "100mm (AprilTag size 60mm)");
+  EXPECT_EQ(marker_size_text(marker_family("apriltag_41h12"), 0.09), "90mm (AprilTag size 50mm)");
+  EXPECT_EQ(marker_size_text(marker_family("apriltag_52h13"), 0.1), "100mm (AprilTag size 60mm)");
   EXPECT_EQ(marker_size_text(marker_family("apriltag_36h11"), 0.08), "80mm");
   EXPECT_EQ(marker_size_text(marker_family("aruco_6x6_250"), 0.05), "50mm");
   EXPECT_THROW(marker_size_text(marker_family("apriltag_41h12"), 0), InvalidArgument);

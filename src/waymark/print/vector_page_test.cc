@@ -1,4 +1,4 @@
-#include <waymark/io/vector_page.h>
+#include <waymark/print/vector_page.h>
 
 #include <charconv>
 #include <cstdint>
