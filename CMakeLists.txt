@@ -4,7 +4,7 @@ project(waymark VERSION 0.1.0 LANGUAGES CXX)
 option(WAYMARK_WERROR "Treat compiler warnings as errors" OFF)
 option(WAYMARK_SANITIZE "Build with address and undefined-behaviour sanitizers" OFF)
 option(WAYMARK_BUILD_TESTS "Build the unit tests" ON)
-option(WAYMARK_BUILD_BENCH "Build the benchmarks (needs the peer libraries)" ON)
+option(WAYMARK_BUILD_BENCH "Build the benchmarks whose peer libraries are found" ON)
 
 set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
@@ -22,6 +22,13 @@ find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(yaml-cpp REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(CLI11 REQUIRED)
+
+# Peers: only bench/ and the tests that compare against them use them, and each of those is left
+# out, with a message naming what is missing, where its peers are not found (waymark_peers_found).
+# Configure with -DCMAKE_DISABLE_FIND_PACKAGE_<peer>=ON to build as if one were not installed.
+find_package(AprilTag)
+find_package(Mrgingham)
+find_package(OpenCVAruco)
 
 if(WAYMARK_BUILD_TESTS)
   enable_testing()

@@ -37,14 +37,43 @@ function(waymark_add_module name)
     FILES_MATCHING PATTERN "*.h" PATTERN "*_test.h" EXCLUDE)
 endfunction()
 
-# waymark_add_test(MODULE FILE [EXHAUSTIVE] [DEPENDS ...]): one gtest executable per test file,
+# The peers (DESIGN.md: other projects' detectors that bench/ and some tests compare against) and
+# the Debian package of each; the top-level CMakeLists finds them (cmake/Find<peer>.cmake).
+set(WAYMARK_PEER_PACKAGE_AprilTag libapriltag-dev)
+set(WAYMARK_PEER_PACKAGE_Mrgingham libmrgingham-dev)
+set(WAYMARK_PEER_PACKAGE_OpenCVAruco libopencv-contrib-dev)
+
+# waymark_peers_found(RESULT WHAT PEER...): sets RESULT to whether every PEER was found; when one
+# was not, says that WHAT is off and what to install, so a machine without the peers configures.
+function(waymark_peers_found result what)
+  set(missing)
+  foreach(peer ${ARGN})
+    if(NOT ${peer}_FOUND)
+      list(APPEND missing "${peer} (Debian ${WAYMARK_PEER_PACKAGE_${peer}})")
+    endif()
+  endforeach()
+  if(missing)
+    list(JOIN missing ", " names)
+    message(STATUS "${what} off: needs ${names}, not found")
+    set(${result} FALSE PARENT_SCOPE)
+  else()
+    set(${result} TRUE PARENT_SCOPE)
+  endif()
+endfunction()
+
+# waymark_add_test(MODULE FILE [EXHAUSTIVE] [PEERS ...] [DEPENDS ...]): one gtest executable per test file,
 # registered as one ctest named module/file (STYLE.md). One process per file rather than per test
 # case: every process pays OpenCV's start-up, which dominates under the sanitizers. EXHAUSTIVE
 # labels a test that goes through every code of every family (minutes under the sanitizers,
 # which it would only repeat on the paths the other tests take): `ctest -LE exhaustive` skips it.
+# PEERS names the peers a test compares against; without them the test is left out.
 function(waymark_add_test module file)
-  cmake_parse_arguments(ARG "EXHAUSTIVE" "" "DEPENDS" ${ARGN})
+  cmake_parse_arguments(ARG "EXHAUSTIVE" "" "PEERS;DEPENDS" ${ARGN})
   get_filename_component(stem ${file} NAME_WE)
+  waymark_peers_found(peers_found "Test ${module}/${stem}" ${ARG_PEERS})
+  if(NOT peers_found)
+    return()
+  endif()
   set(target test_${module}_${stem})
   add_executable(${target} ${file})
   target_link_libraries(${target} PRIVATE waymark::${module} ${ARG_DEPENDS} GTest::gtest GTest::gtest_main)

@@ -8,7 +8,7 @@ add_executable(waymark_bench_checkerboard
   mrgingham_method.cc
   waymark_method.cc)
 target_link_libraries(waymark_bench_checkerboard PRIVATE
-  waymark_boards waymark_sim waymark_io mrgingham_peer
+  waymark_boards waymark_sim waymark_io Mrgingham::Mrgingham
   opencv_core opencv_imgproc opencv_imgcodecs opencv_calib3d
   waymark_bench_common nlohmann_json::nlohmann_json)
 waymark_set_compile_options(waymark_bench_checkerboard)

@@ -13,7 +13,7 @@ add_executable(waymark_bench_markers
   apriltag_method.cc
   opencv_method.cc)
 target_link_libraries(waymark_bench_markers PRIVATE
-  waymark_detect waymark_sim waymark_markers waymark_io apriltag_peer
+  waymark_detect waymark_sim waymark_markers waymark_io AprilTag::AprilTag
   opencv_core opencv_imgproc opencv_imgcodecs opencv_aruco
   waymark_bench_common nlohmann_json::nlohmann_json)
 waymark_set_compile_options(waymark_bench_markers)

@@ -15,7 +15,7 @@ waymark_add_module(boards
 if(WAYMARK_BUILD_TESTS)
   waymark_add_test(boards checkerboard_test.cc)
   waymark_add_test(boards checkerboard_centre_test.cc)
-  waymark_add_test(boards charuco_print_test.cc DEPENDS opencv_aruco)
+  waymark_add_test(boards charuco_print_test.cc PEERS OpenCVAruco DEPENDS opencv_aruco)
   waymark_add_test(boards checkerboard_detector_test.cc DEPENDS waymark_sim)
   waymark_add_test(boards internal/binomial_blur_test.cc DEPENDS opencv_imgproc)
   waymark_add_test(boards internal/half_size_test.cc DEPENDS opencv_imgproc)

@@ -7,5 +7,5 @@ waymark_add_module(print
 if(WAYMARK_BUILD_TESTS)
   waymark_add_test(print vector_page_test.cc)
   waymark_add_test(print checkerboard_sheet_test.cc)
-  waymark_add_test(print marker_sheet_test.cc DEPENDS opencv_aruco)
+  waymark_add_test(print marker_sheet_test.cc PEERS OpenCVAruco DEPENDS opencv_aruco)
 endif()
