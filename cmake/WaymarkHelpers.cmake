@@ -33,8 +33,13 @@ function(waymark_add_module name)
   install(TARGETS ${target} EXPORT waymarkTargets
     ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
     LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
+  # The public headers only: internal/ (the module's own stages) and test helpers stay in the
+  # source tree, and no public header may include them (.ci/run checks the installed tree).
   install(DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/waymark/${name}
-    FILES_MATCHING PATTERN "*.h" PATTERN "*_test.h" EXCLUDE)
+    FILES_MATCHING PATTERN "*.h"
+    PATTERN "*_test.h" EXCLUDE
+    PATTERN "internal" EXCLUDE
+    PATTERN "tables" EXCLUDE)
 endfunction()
 
 # The peers (DESIGN.md: other projects' detectors that bench/ and some tests compare against) and

@@ -22,3 +22,5 @@ target_link_libraries(waymark_all INTERFACE waymark_core waymark_io waymark_mark
                                             waymark_boards waymark_print waymark_sim waymark_pose
                                             waymark_calib waymark_localize)
 install(TARGETS waymark_all EXPORT waymarkTargets)
+# <waymark/waymark.h>: every module's public headers in one include.
+install(FILES waymark.h DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/waymark)
