@@ -1,15 +1,15 @@
 # Benchmarks against the peers. Each harness measures accuracy and speed on the same generated
 # problems and writes a readable report plus JSON (see bench/README.md). The peers are found by
 # the top-level CMakeLists (cmake/Find<peer>.cmake); a harness whose peers are missing is left out.
-
-add_subdirectory(common)
-
 waymark_peers_found(checkerboard_peers "bench/checkerboard" Mrgingham)
+waymark_peers_found(marker_peers "bench/markers" AprilTag OpenCVAruco)
+
+if(checkerboard_peers OR marker_peers)
+  add_subdirectory(common)
+endif()
 if(checkerboard_peers)
   add_subdirectory(checkerboard)
 endif()
-
-waymark_peers_found(marker_peers "bench/markers" AprilTag OpenCVAruco)
 if(marker_peers)
   add_subdirectory(markers)
 endif()
