@@ -180,194 +180,288 @@ std::optional<double> peak_offset(std::span<const double> greys, double spacing,
   return moment / mass;
 }
 
-// The measured line of the side from a to b (clockwise quad, so the outward normal is (dy, -dx)).
-std::optional<Line2> measure_side(const cv::Mat& gray, const Eigen::Vector2d& a,
-                                  const Eigen::Vector2d& b, bool dark_inside, int reach_px,
-                                  double cell_px, double max_offset_px, bool allow_peak,
-                                  bool& used_peak) {
-  const GrayImageView image = view_of(gray);
-  if (reach_px < 1) return std::nullopt;
-  const Eigen::Vector2d along = b - a;
-  const double length = along.norm();
-  if (length < 2) return std::nullopt;
-  const Eigen::Vector2d outward = Eigen::Vector2d(along.y(), -along.x()) / length;
-  // Dark to light: outward for a dark square, inward for a light one.
-  const Eigen::Vector2d to_light = dark_inside ? outward : Eigen::Vector2d(-outward);
-  const int count = profile_count(length);
+// One side to measure: from a to b on a clockwise quad (so the outward normal is (dy, -dx)).
+struct SideQuery {
+  Eigen::Vector2d a;
+  Eigen::Vector2d b;
+  bool dark_inside = true;
+  int reach_px = 1;          // the profiles' half-length
+  double cell_px = 0;        // the border cell's depth across the side
+  double max_offset_px = 0;  // how far the side may be off
+  bool allow_peak = true;    // whether a blurred side may use the peak estimator
+};
 
-  thread_local SideBuffers buffers;
-  // Every profile's greys in one buffer (a side has up to kMaxProfiles of them).
+// The side's frame: profiles start at a + t * along and run dark to light along to_light
+// (outward for a dark square, inward for a light one).
+struct SideFrame {
+  Eigen::Vector2d a;
+  Eigen::Vector2d along;
+  Eigen::Vector2d to_light;
+};
+
+// Stage 1: `count` profiles of 2 * reach_px + 1 samples, one per px, spread over the side's
+// middle 80 %; those partly outside the image are left out. Each is cut at its light peak.
+void sample_profiles(const GrayImageView& image, const SideFrame& frame, int count, int reach_px,
+                     SideBuffers& buffers) {
   const std::size_t samples = static_cast<std::size_t>(2 * reach_px + 1);
-  std::vector<double>& grey_buffer = buffers.greys;
-  grey_buffer.clear();
-  auto greys_of = [&](const Profile& profile) {
-    return std::span<const double>(grey_buffer).subspan(profile.first, samples);
-  };
-  std::vector<Profile>& profiles = buffers.profiles;
-  profiles.clear();
-  std::vector<double>& dark_ends = buffers.dark_ends;
-  std::vector<double>& light_ends = buffers.light_ends;
-  dark_ends.clear();
-  light_ends.clear();
+  buffers.greys.clear();
+  buffers.profiles.clear();
+  buffers.dark_ends.clear();
+  buffers.light_ends.clear();
   for (int i = 0; i < count; ++i) {
     const double t = 0.1 + 0.8 * (i + 0.5) / count;
     Profile profile;
-    profile.base = a + t * along;
-    profile.first = grey_buffer.size();
-    grey_buffer.resize(profile.first + samples);
-    if (!sample_line(image, profile.base.x(), profile.base.y(), to_light.x(), to_light.y(), 1,
-                     -reach_px, reach_px, &grey_buffer[profile.first])) {
-      grey_buffer.resize(profile.first);
+    profile.base = frame.a + t * frame.along;
+    profile.first = buffers.greys.size();
+    buffers.greys.resize(profile.first + samples);
+    double* greys = &buffers.greys[profile.first];
+    if (!sample_line(image, profile.base.x(), profile.base.y(), frame.to_light.x(),
+                     frame.to_light.y(), 1, -reach_px, reach_px, greys)) {
+      buffers.greys.resize(profile.first);
       continue;
     }
-    cut_at_light_peak(std::span<double>(grey_buffer).subspan(profile.first, samples));
-    dark_ends.push_back(greys_of(profile).front());
-    light_ends.push_back(greys_of(profile).back());
-    profiles.push_back(profile);
+    cut_at_light_peak(std::span<double>(greys, samples));
+    buffers.dark_ends.push_back(greys[0]);
+    buffers.light_ends.push_back(greys[samples - 1]);
+    buffers.profiles.push_back(profile);
   }
-  const int min_profiles = std::max(3, static_cast<int>(kMinProfileFraction * count));
-  if (static_cast<int>(profiles.size()) < min_profiles) return std::nullopt;
-  // Dark and light levels from the profiles around each one (a window of five): robust to noise,
-  // yet they follow a shadow edge or a light gradient along the side.
-  // An occluder over the side gives profiles of a weak step; they must show a good part of the
-  // side's typical step.
-  const double side_step = median(light_ends, buffers.sorted) - median(dark_ends, buffers.sorted);
-  if (side_step < kMinStepGrey) return std::nullopt;
-  const int n = static_cast<int>(profiles.size());
-  std::vector<double>& widths = buffers.widths;
-  widths.clear();
-  for (const Profile& profile : profiles) {
-    const std::span<const double> greys = greys_of(profile);
+}
+
+// Stage 2: the side's typical step (light ends' median minus dark ends') and edge width (the step
+// over the steepest one-px difference, median over the profiles); nullopt for a step too weak to
+// be an edge.
+struct SideEdge {
+  double step_grey = 0;
+  double width_px = 0;
+};
+std::optional<SideEdge> side_edge(SideBuffers& buffers, int reach_px) {
+  SideEdge edge;
+  edge.step_grey =
+      median(buffers.light_ends, buffers.sorted) - median(buffers.dark_ends, buffers.sorted);
+  if (edge.step_grey < kMinStepGrey) return std::nullopt;
+  const std::size_t samples = static_cast<std::size_t>(2 * reach_px + 1);
+  buffers.widths.clear();
+  for (const Profile& profile : buffers.profiles) {
+    const double* greys = &buffers.greys[profile.first];
     double steepest = 0;
-    for (std::size_t k = 0; k + 1 < greys.size(); ++k) {
+    for (std::size_t k = 0; k + 1 < samples; ++k)
       steepest = std::max(steepest, greys[k + 1] - greys[k]);
-    }
-    widths.push_back(steepest > 0 ? side_step / steepest : 2 * reach_px + 1.0);
+    buffers.widths.push_back(steepest > 0 ? edge.step_grey / steepest : 2 * reach_px + 1.0);
   }
-  const double width_px = median(widths, buffers.sorted);
-  const bool final_pass = max_offset_px <= kFinalPassOffsetPx;
-  // Three samples cannot show a peak's top: a side that short keeps the area estimate.
-  const bool blurred = allow_peak && reach_px >= 2 && width_px > kBlurredEdgeWidthPx;
-  used_peak = blurred;
-  const double limit_px = std::min<double>(reach_px, max_offset_px);
-  // Once the side is known to within kFinalPassOffsetPx, a sharp step lies within
-  // kSharpWindowPx of the base.
-  const int window_px = final_pass ? std::min(reach_px, kSharpWindowPx) : reach_px;
-  const int skip = reach_px - window_px;
-  // The window's dark and light ends per profile.
-  std::vector<double>& window_darks = buffers.window_darks;
-  std::vector<double>& window_lights = buffers.window_lights;
-  window_darks.clear();
-  window_lights.clear();
-  if (skip > 0) {
-    for (const Profile& profile : profiles) {
-      const std::span<const double> greys = greys_of(profile);
-      window_darks.push_back(greys[static_cast<std::size_t>(skip)]);
-      window_lights.push_back(greys[greys.size() - 1 - static_cast<std::size_t>(skip)]);
+  edge.width_px = median(buffers.widths, buffers.sorted);
+  return edge;
+}
+
+// How a side's edge points are estimated (edge_refinement.h).
+enum class Estimator {
+  kArea,        // the area under the step, over the profile or its window around the side
+  kSmallCells,  // the same on half-px profiles reaching into a small cell
+  kPeak,        // the top of the gradient's peak on half-px profiles (blurred sides)
+};
+
+// Stage 3: each profile's edge point, from the levels of the profiles around it.
+class EdgePoints {
+ public:
+  EdgePoints(const GrayImageView& image, const SideQuery& query, const SideFrame& frame,
+             const SideEdge& edge, SideBuffers& buffers)
+      : image_(image), query_(query), frame_(frame), edge_(edge), buffers_(buffers) {
+    const bool final_pass = query.max_offset_px <= kFinalPassOffsetPx;
+    const int reach = query.reach_px;
+    // Three samples cannot show a peak's top: a side that short keeps the area estimate.
+    const double small_reach_px =
+        std::floor(kSmallCellReachFraction * query.cell_px / kSmallCellSpacingPx) *
+        kSmallCellSpacingPx;
+    if (query.allow_peak && reach >= 2 && edge.width_px > kBlurredEdgeWidthPx) {
+      estimator_ = Estimator::kPeak;
+    } else if (reach <= 2 && small_reach_px >= kSmallCellMinReachPx) {
+      estimator_ = Estimator::kSmallCells;
+      small_half_ = static_cast<int>(std::lround(small_reach_px / kSmallCellSpacingPx));
+      small_reach_px_ = small_reach_px;
+    }
+    limit_px_ = std::min<double>(reach, query.max_offset_px);
+    // Once the side is known to within kFinalPassOffsetPx, a sharp step lies within
+    // kSharpWindowPx of the base.
+    window_px_ = final_pass ? std::min(reach, kSharpWindowPx) : reach;
+    fine_half_ = static_cast<int>(std::lround(reach / kBlurredSampleSpacingPx));
+  }
+
+  Estimator estimator() const { return estimator_; }
+
+  // The edge points of every profile that shows the side's step, into buffers.points.
+  void measure() {
+    if (estimator_ == Estimator::kSmallCells) sample_small_profiles();
+    if (estimator_ == Estimator::kArea) window_ends();
+    const int n = static_cast<int>(buffers_.profiles.size());
+    buffers_.points.clear();
+    for (int i = 0; i < n; ++i) {
+      const int lo = std::max(0, std::min(i - kLevelWindow / 2, n - kLevelWindow));
+      const int hi = std::min(n, lo + kLevelWindow);
+      const std::optional<double> offset = profile_offset(i, lo, hi);
+      // The edge of an occluder within the border cell lies off the side's line; the quad is
+      // already known to about max_offset_px.
+      if (!offset || std::abs(*offset) > limit_px_) continue;
+      buffers_.points.push_back(buffers_.profiles[static_cast<std::size_t>(i)].base +
+                                *offset * frame_.to_light);
     }
   }
-  const int fine_half = static_cast<int>(std::lround(reach_px / kBlurredSampleSpacingPx));
-  std::vector<double>& fine = buffers.fine;
-  const double small_reach_px =
-      std::floor(kSmallCellReachFraction * cell_px / kSmallCellSpacingPx) * kSmallCellSpacingPx;
-  const bool small_cells = !blurred && reach_px <= 2 && small_reach_px >= kSmallCellMinReachPx;
-  // The small cells' profiles, and their dark and light ends (empty: partly outside the image).
-  std::vector<std::vector<double>>& small_profiles = buffers.small_profiles;
-  std::vector<double>& small_darks = buffers.small_darks;
-  std::vector<double>& small_lights = buffers.small_lights;
-  small_darks.clear();
-  small_lights.clear();
-  if (small_cells) {
-    const int half = static_cast<int>(std::lround(small_reach_px / kSmallCellSpacingPx));
-    small_profiles.resize(profiles.size());
-    for (std::size_t i = 0; i < profiles.size(); ++i) {
-      std::vector<double>& greys = small_profiles[i];
-      greys.resize(static_cast<std::size_t>(2 * half + 1));
-      if (!sample_line(image, profiles[i].base.x(), profiles[i].base.y(), to_light.x(),
-                       to_light.y(), kSmallCellSpacingPx, -half, half, greys.data())) {
+
+ private:
+  std::span<const double> greys_of(std::size_t i) const {
+    return std::span<const double>(buffers_.greys)
+        .subspan(buffers_.profiles[i].first, static_cast<std::size_t>(2 * query_.reach_px + 1));
+  }
+
+  // The sharp estimator's window: its dark and light ends per profile.
+  void window_ends() {
+    const int skip = query_.reach_px - window_px_;
+    buffers_.window_darks.clear();
+    buffers_.window_lights.clear();
+    if (skip == 0) return;
+    for (std::size_t i = 0; i < buffers_.profiles.size(); ++i) {
+      const std::span<const double> greys = greys_of(i);
+      buffers_.window_darks.push_back(greys[static_cast<std::size_t>(skip)]);
+      buffers_.window_lights.push_back(greys[greys.size() - 1 - static_cast<std::size_t>(skip)]);
+    }
+  }
+
+  // The small cells' profiles and their dark and light ends (empty: partly outside the image,
+  // whose ends are then the unit profile's).
+  void sample_small_profiles() {
+    buffers_.small_profiles.resize(buffers_.profiles.size());
+    buffers_.small_darks.clear();
+    buffers_.small_lights.clear();
+    for (std::size_t i = 0; i < buffers_.profiles.size(); ++i) {
+      std::vector<double>& greys = buffers_.small_profiles[i];
+      greys.resize(static_cast<std::size_t>(2 * small_half_ + 1));
+      const Eigen::Vector2d& base = buffers_.profiles[i].base;
+      if (!sample_line(image_, base.x(), base.y(), frame_.to_light.x(), frame_.to_light.y(),
+                       kSmallCellSpacingPx, -small_half_, small_half_, greys.data())) {
         greys.clear();
       }
       cut_at_light_peak(greys);
-      small_darks.push_back(greys.empty() ? dark_ends[i] : greys.front());
-      small_lights.push_back(greys.empty() ? light_ends[i] : greys.back());
+      buffers_.small_darks.push_back(greys.empty() ? buffers_.dark_ends[i] : greys.front());
+      buffers_.small_lights.push_back(greys.empty() ? buffers_.light_ends[i] : greys.back());
     }
   }
-  std::vector<Eigen::Vector2d>& points = buffers.points;
-  points.clear();
-  for (int i = 0; i < n; ++i) {
-    const Profile& profile = profiles[static_cast<std::size_t>(i)];
-    const std::span<const double> greys = greys_of(profile);
-    const int lo = std::max(0, std::min(i - kLevelWindow / 2, n - kLevelWindow));
-    const int hi = std::min(n, lo + kLevelWindow);
-    const double dark = window_median(dark_ends, lo, hi);
-    const double light = window_median(light_ends, lo, hi);
-    const double step = light - dark;
-    if (step < std::max(kMinStepGrey, 0.5 * side_step)) continue;
-    // A profile whose own ends do not show the local step crosses an occluder or a smudge.
-    if (greys.back() - greys.front() < 0.5 * step) continue;
-    std::optional<double> peak;
-    if (blurred) {
-      fine.resize(static_cast<std::size_t>(2 * fine_half + 1));
-      if (!sample_line(image, profile.base.x(), profile.base.y(), to_light.x(), to_light.y(),
-                       kBlurredSampleSpacingPx, -fine_half, fine_half, fine.data())) {
-        fine.clear();
-      }
-      cut_at_light_peak(fine);
-      if (static_cast<int>(fine.size()) == 2 * fine_half + 1) {
-        // The side's typical peak height, scaled to this profile's step and sample spacing.
-        const double threshold = kPeakFraction * kBlurredSampleSpacingPx * step / width_px;
-        peak = peak_offset(fine, kBlurredSampleSpacingPx, reach_px, limit_px, threshold);
-      }
-    }
-    double offset = 0;
-    if (small_cells) {
-      const std::vector<double>& small = small_profiles[static_cast<std::size_t>(i)];
-      if (small.empty()) continue;
-      const double small_dark = window_median(small_darks, lo, hi);
-      const double small_light = window_median(small_lights, lo, hi);
-      if (small_light - small_dark < kMinStepGrey) continue;
-      offset = area_offset(small, small_reach_px, kSmallCellSpacingPx, small_dark,
-                           small_light - small_dark);
-    } else if (peak) {
-      offset = *peak;
-    } else if (blurred) {
-      // A blur wider than the profile (strong motion across a small marker) shows no peak top
-      // inside it; the area estimate is the better one left.
-      offset = area_offset(greys, reach_px, 1, dark, step);
-    } else {
-      double window_dark = dark;
-      double window_light = light;
-      if (skip > 0) {
-        window_dark = window_median(window_darks, lo, hi);
-        window_light = window_median(window_lights, lo, hi);
-        if (window_light - window_dark < kMinStepGrey) continue;
-      }
-      offset = area_offset(greys.subspan(static_cast<std::size_t>(skip),
-                                         static_cast<std::size_t>(2 * window_px + 1)),
-                           window_px, 1, window_dark, window_light - window_dark);
-    }
-    // The edge of an occluder within the border cell lies off the side's line; the quad is
-    // already known to about max_offset_px.
-    if (std::abs(offset) > limit_px) continue;
-    points.push_back(profile.base + offset * to_light);
-  }
-  if (static_cast<int>(points.size()) < min_profiles) return std::nullopt;
 
-  std::optional<Line2> line = fit_line(points);
-  for (int pass = 0; pass < 2 && line; ++pass) {
-    std::vector<double>& residuals = buffers.residuals;
-    residuals.clear();
-    for (const Eigen::Vector2d& p : points) residuals.push_back(std::abs(line->signed_distance(p)));
-    const double limit = std::max(0.25, 2.5 * 1.4826 * median(residuals, buffers.sorted));
-    std::vector<Eigen::Vector2d>& inliers = buffers.inliers;
-    inliers.clear();
-    for (std::size_t i = 0; i < points.size(); ++i) {
-      if (residuals[i] <= limit) inliers.push_back(points[i]);
+  // Profile i's edge offset along to_light, its levels from profiles lo..hi-1; nullopt for a
+  // profile that does not show the side's step.
+  std::optional<double> profile_offset(int i, int lo, int hi) {
+    const std::size_t index = static_cast<std::size_t>(i);
+    const std::span<const double> greys = greys_of(index);
+    const double dark = window_median(buffers_.dark_ends, lo, hi);
+    const double light = window_median(buffers_.light_ends, lo, hi);
+    const double step = light - dark;
+    if (step < std::max(kMinStepGrey, 0.5 * edge_.step_grey)) return std::nullopt;
+    // A profile whose own ends do not show the local step crosses an occluder or a smudge.
+    if (greys.back() - greys.front() < 0.5 * step) return std::nullopt;
+    switch (estimator_) {
+      case Estimator::kPeak:
+        if (const std::optional<double> peak = peak_offset_of(buffers_.profiles[index], step)) {
+          return peak;
+        }
+        // A blur wider than the profile (strong motion across a small marker) shows no peak top
+        // inside it; the area estimate is the better one left.
+        return area_offset(greys, query_.reach_px, 1, dark, step);
+      case Estimator::kSmallCells: {
+        const std::vector<double>& small = buffers_.small_profiles[index];
+        if (small.empty()) return std::nullopt;
+        const double small_dark = window_median(buffers_.small_darks, lo, hi);
+        const double small_light = window_median(buffers_.small_lights, lo, hi);
+        if (small_light - small_dark < kMinStepGrey) return std::nullopt;
+        return area_offset(small, small_reach_px_, kSmallCellSpacingPx, small_dark,
+                           small_light - small_dark);
+      }
+      case Estimator::kArea:
+        break;
     }
-    if (static_cast<int>(inliers.size()) < min_profiles) return std::nullopt;
-    line = fit_line(inliers);
+    const int skip = query_.reach_px - window_px_;
+    double window_dark = dark;
+    double window_light = light;
+    if (skip > 0) {
+      window_dark = window_median(buffers_.window_darks, lo, hi);
+      window_light = window_median(buffers_.window_lights, lo, hi);
+      if (window_light - window_dark < kMinStepGrey) return std::nullopt;
+    }
+    return area_offset(
+        greys.subspan(static_cast<std::size_t>(skip), static_cast<std::size_t>(2 * window_px_ + 1)),
+        window_px_, 1, window_dark, window_light - window_dark);
+  }
+
+  // The blurred estimator's offset on a half-px profile through `profile`'s base.
+  std::optional<double> peak_offset_of(const Profile& profile, double step) {
+    std::vector<double>& fine = buffers_.fine;
+    fine.resize(static_cast<std::size_t>(2 * fine_half_ + 1));
+    if (!sample_line(image_, profile.base.x(), profile.base.y(), frame_.to_light.x(),
+                     frame_.to_light.y(), kBlurredSampleSpacingPx, -fine_half_, fine_half_,
+                     fine.data())) {
+      return std::nullopt;
+    }
+    cut_at_light_peak(fine);
+    // The side's typical peak height, scaled to this profile's step and sample spacing.
+    const double threshold = kPeakFraction * kBlurredSampleSpacingPx * step / edge_.width_px;
+    return peak_offset(fine, kBlurredSampleSpacingPx, query_.reach_px, limit_px_, threshold);
+  }
+
+  const GrayImageView& image_;
+  const SideQuery& query_;
+  const SideFrame& frame_;
+  const SideEdge& edge_;
+  SideBuffers& buffers_;
+  Estimator estimator_ = Estimator::kArea;
+  double limit_px_ = 0;
+  int window_px_ = 0;
+  int fine_half_ = 0;
+  int small_half_ = 0;
+  double small_reach_px_ = 0;
+};
+
+// Stage 4: the least-squares line of the points, refitted twice without those more than 2.5
+// robust sigmas (and 0.25 px) off it; nullopt when fewer than `min_points` remain.
+std::optional<Line2> fit_side_line(SideBuffers& buffers, int min_points) {
+  if (static_cast<int>(buffers.points.size()) < min_points) return std::nullopt;
+  std::optional<Line2> line = fit_line(buffers.points);
+  for (int pass = 0; pass < 2 && line; ++pass) {
+    buffers.residuals.clear();
+    for (const Eigen::Vector2d& p : buffers.points) {
+      buffers.residuals.push_back(std::abs(line->signed_distance(p)));
+    }
+    const double limit = std::max(0.25, 2.5 * 1.4826 * median(buffers.residuals, buffers.sorted));
+    buffers.inliers.clear();
+    for (std::size_t i = 0; i < buffers.points.size(); ++i) {
+      if (buffers.residuals[i] <= limit) buffers.inliers.push_back(buffers.points[i]);
+    }
+    if (static_cast<int>(buffers.inliers.size()) < min_points) return std::nullopt;
+    line = fit_line(buffers.inliers);
   }
   return line;
+}
+
+// A side's measured line, and whether it was measured as blurred (by the peak estimator).
+struct MeasuredSide {
+  std::optional<Line2> line;
+  bool blurred = false;
+};
+
+MeasuredSide measure_side(const cv::Mat& gray, const SideQuery& query) {
+  const GrayImageView image = view_of(gray);
+  if (query.reach_px < 1) return {};
+  const Eigen::Vector2d along = query.b - query.a;
+  const double length = along.norm();
+  if (length < 2) return {};
+  const Eigen::Vector2d outward = Eigen::Vector2d(along.y(), -along.x()) / length;
+  const SideFrame frame{query.a, along, query.dark_inside ? outward : Eigen::Vector2d(-outward)};
+  const int count = profile_count(length);
+
+  thread_local SideBuffers buffers;
+  sample_profiles(image, frame, count, query.reach_px, buffers);
+  const int min_profiles = std::max(3, static_cast<int>(kMinProfileFraction * count));
+  if (static_cast<int>(buffers.profiles.size()) < min_profiles) return {};
+  const std::optional<SideEdge> edge = side_edge(buffers, query.reach_px);
+  if (!edge) return {};
+  EdgePoints points(image, query, frame, *edge, buffers);
+  points.measure();
+  return MeasuredSide{fit_side_line(buffers, min_profiles), points.estimator() == Estimator::kPeak};
 }
 
 std::optional<Quad> refine_once(const cv::Mat& gray, const Quad& quad, bool dark_inside,
@@ -380,21 +474,20 @@ std::optional<Quad> refine_once(const cv::Mat& gray, const Quad& quad, bool dark
     // the far side's mean distance from this side's line, per cell. Samples reach up to about
     // one cell minus half a pixel on either side of the edge, beyond which bilinear samples
     // would mix in the next cell.
-    const Line2 side = Line2::through(a, b);
-    const double depth_px = 0.5 * (std::abs(side.signed_distance(quad[(k + 2) % 4])) +
-                                   std::abs(side.signed_distance(quad[(k + 3) % 4])));
+    const Line2 side_line = Line2::through(a, b);
+    const double depth_px = 0.5 * (std::abs(side_line.signed_distance(quad[(k + 2) % 4])) +
+                                   std::abs(side_line.signed_distance(quad[(k + 3) % 4])));
     const double cell_px = depth_px / border_cells;
     const int reach_px = std::min(5, static_cast<int>(0.75 * cell_px));
-    const int reach = std::max(1, reach_px);
-    bool used_peak = false;
-    std::optional<Line2> line =
-        measure_side(gray, a, b, dark_inside, reach, cell_px, max_offset_px, true, used_peak);
+    SideQuery query{a, b, dark_inside, std::max(1, reach_px), cell_px, max_offset_px, true};
+    MeasuredSide side = measure_side(gray, query);
     // A blurred side too faint or too thin for the peak estimate may still give the area one.
-    if (!line && used_peak) {
-      line = measure_side(gray, a, b, dark_inside, reach, cell_px, max_offset_px, false, used_peak);
+    if (!side.line && side.blurred) {
+      query.allow_peak = false;
+      side = measure_side(gray, query);
     }
-    if (!line) return std::nullopt;
-    lines[static_cast<std::size_t>(k)] = *line;
+    if (!side.line) return std::nullopt;
+    lines[static_cast<std::size_t>(k)] = *side.line;
   }
   Quad refined;
   for (int k = 0; k < 4; ++k) {
