@@ -490,26 +490,30 @@ double max_distance(const std::array<Eigen::Vector2d, 4>& a,
   return d;
 }
 
-}  // namespace
-
-std::optional<PatternFit> refine_pattern(const cv::Mat& gray, const Homography& grid_to_image,
-                                         const MarkerFamily& family, std::uint64_t sampled_code,
-                                         double max_corner_shift_cells, double noise_grey) {
-  const int cells = family.grid_cells();
-  const Pattern pattern(family, sampled_code);
-  const Eigen::Matrix3d start_image_to_grid = grid_to_image.matrix().inverse();
-  if (!start_image_to_grid.allFinite()) return std::nullopt;
-  const std::array<Eigen::Vector2d, 4> start_corners = grid_to_image.map_square(cells);
+// The marker's printed square at the start: its centre and mean side in the image.
+struct StartSquare {
+  std::array<Eigen::Vector2d, 4> corners;
   Eigen::Vector2d centre = Eigen::Vector2d::Zero();
-  for (const Eigen::Vector2d& c : start_corners) centre += 0.25 * c;
-  const double side_px =
-      0.25 *
-      ((start_corners[0] - start_corners[1]).norm() + (start_corners[1] - start_corners[2]).norm() +
-       (start_corners[2] - start_corners[3]).norm() + (start_corners[3] - start_corners[0]).norm());
-  if (!(side_px > 0)) return std::nullopt;
-  const double cell_px = side_px / cells;
+  double side_px = 0;
+  double cell_px = 0;
+};
 
-  // The pixels: within the known pattern (inset) and near a grid line between two colours.
+StartSquare start_square(const Homography& grid_to_image, int cells) {
+  StartSquare square;
+  square.corners = grid_to_image.map_square(cells);
+  for (const Eigen::Vector2d& c : square.corners) square.centre += 0.25 * c;
+  for (std::size_t k = 0; k < 4; ++k) {
+    square.side_px += 0.25 * (square.corners[k] - square.corners[(k + 1) % 4]).norm();
+  }
+  square.cell_px = square.side_px / cells;
+  return square;
+}
+
+// The pixels fitted: within the known pattern (inset) and near a grid line between two colours,
+// on a lattice of them for the larger markers. Empty when the pattern maps off to infinity.
+std::vector<Pixel> edge_pixels(const cv::Mat& gray, const Homography& grid_to_image,
+                               const Eigen::Matrix3d& image_to_grid, const Pattern& pattern,
+                               const StartSquare& square) {
   std::vector<Pixel> pixels;
   const double lo = pattern.lo() + kDomainInsetCells;
   const double hi = pattern.hi() - kDomainInsetCells;
@@ -520,7 +524,7 @@ std::optional<PatternFit> refine_pattern(const cv::Mat& gray, const Homography& 
   for (const Eigen::Vector2d& g : {Eigen::Vector2d(lo, lo), Eigen::Vector2d(hi, lo),
                                    Eigen::Vector2d(hi, hi), Eigen::Vector2d(lo, hi)}) {
     const Eigen::Vector2d p = grid_to_image.map(g);
-    if (!p.allFinite()) return std::nullopt;
+    if (!p.allFinite()) return {};
     min_x = std::min(min_x, p.x());
     min_y = std::min(min_y, p.y());
     max_x = std::max(max_x, p.x());
@@ -530,7 +534,7 @@ std::optional<PatternFit> refine_pattern(const cv::Mat& gray, const Homography& 
   const int y0 = std::max(0, static_cast<int>(std::floor(min_y)));
   const int x1 = std::min(gray.cols - 1, static_cast<int>(std::ceil(max_x)));
   const int y1 = std::min(gray.rows - 1, static_cast<int>(std::ceil(max_y)));
-  const double reach_cells = kEdgeReachPx / cell_px;
+  const double reach_cells = kEdgeReachPx / square.cell_px;
   // One pixel in `pixel_step`, those with (x + skew * y) a multiple of it: a lattice whose nearest
   // points are about sqrt(pixel_step) apart every way, with a point in every row and column
   // (every other pixel is a checkerboard's black squares), since neighbouring pixels on an edge
@@ -538,8 +542,8 @@ std::optional<PatternFit> refine_pattern(const cv::Mat& gray, const Homography& 
   // every edge of the pattern. (A lattice that a quarter turn maps onto itself would make the fit
   // turn exactly with the image, but such lattices have 1, 2, 5, 10 .. pixels per point: for the
   // same accuracy on 20-60 px markers they cost 20-40 % more per frame.)
-  const double band_pixels = 2 * kEdgeReachPx * pattern.edge_cells() * cell_px;
-  const int pixel_step = side_px < kSubsampleFromSidePx
+  const double band_pixels = 2 * kEdgeReachPx * pattern.edge_cells() * square.cell_px;
+  const int pixel_step = square.side_px < kSubsampleFromSidePx
                              ? 1
                              : std::max(2, static_cast<int>(std::ceil(band_pixels / kPixelBudget)));
   const int skew = static_cast<int>(std::lround(std::sqrt(pixel_step)));
@@ -547,7 +551,7 @@ std::optional<PatternFit> refine_pattern(const cv::Mat& gray, const Homography& 
     const std::uint8_t* row = gray.ptr<std::uint8_t>(y);
     const int first_x = x0 + (pixel_step - (x0 + skew * y) % pixel_step) % pixel_step;
     for (int x = first_x; x <= x1; x += pixel_step) {
-      const Eigen::Vector3d h = start_image_to_grid * Eigen::Vector3d(x, y, 1.0);
+      const Eigen::Vector3d h = image_to_grid * Eigen::Vector3d(x, y, 1.0);
       const double ux = h.x() / h.z();
       const double uy = h.y() / h.z();
       if (!(ux >= lo && ux <= hi && uy >= lo && uy <= hi)) continue;
@@ -563,30 +567,32 @@ std::optional<PatternFit> refine_pattern(const cv::Mat& gray, const Homography& 
       }
       if (whites == 0 || whites == (cx1 - cx0 + 1) * (cy1 - cy0 + 1)) continue;
       pixels.push_back(Pixel{static_cast<double>(x), static_cast<double>(y),
-                             static_cast<double>(row[x]), (x - centre.x()) / side_px,
-                             (y - centre.y()) / side_px});
+                             static_cast<double>(row[x]), (x - square.centre.x()) / square.side_px,
+                             (y - square.centre.y()) / square.side_px});
     }
   }
-  if (pixels.size() < kMinPixels) return std::nullopt;
-  const double start_sigma_px =
-      side_px < kBlurSearchFromSidePx
-          ? kStartSigmasPx[0]
-          : start_blur_sigma_px(pattern, cells, pixels, start_image_to_grid);
-  Fit fit(pattern, cells, std::move(pixels));
+  return pixels;
+}
 
-  // A pass at a geometry and blur: the shading, the planes it implies and the cost there (the
-  // normal equations only where a step is taken from).
-  struct Pass {
-    Eigen::Matrix3d image_to_grid;
-    std::array<Eigen::Vector2d, 4> corners;  // the printed square's, in the image
-    double sigma_px = 0;
-    std::vector<Shade> shades;
-    Light light;
-    double cost = 0;
-    double squared_sum = 0;
-    Matrix normal;
-    Vector gradient;
-  };
+// A point of the fit: a geometry and blur, the shading, the planes it implies and the cost there
+// (the normal equations only where a step is taken from).
+struct Pass {
+  Eigen::Matrix3d image_to_grid;
+  std::array<Eigen::Vector2d, 4> corners;  // the printed square's, in the image
+  double sigma_px = 0;
+  std::vector<Shade> shades;
+  Light light;
+  double cost = 0;
+  double squared_sum = 0;
+  Matrix normal;
+  Vector gradient;
+};
+
+// Levenberg-Marquardt from the start's geometry and blur until a step moves no corner by more
+// than kConvergedPx; the converged pass, or nullopt when the fit does not converge or does not
+// lower the start's cost. `start_rms` gets the start's root mean square residual.
+std::optional<Pass> minimise(Fit& fit, int cells, const Eigen::Matrix3d& start_image_to_grid,
+                             double start_sigma_px, double& start_rms) {
   auto run = [&fit](Pass& pass) {
     if (!fit.shade(pass.image_to_grid, pass.sigma_px, pass.shades) ||
         !fit.solve_light(pass.shades, pass.light) || std::abs(pass.light(3)) < 1) {
@@ -616,7 +622,7 @@ std::optional<PatternFit> refine_pattern(const cv::Mat& gray, const Homography& 
   if (!run(current)) return std::nullopt;
   linearise(current);
   const double start_cost = current.cost;
-  const double rms_before = std::sqrt(current.squared_sum / fit.size());
+  start_rms = std::sqrt(current.squared_sum / fit.size());
 
   double damping = kStartDamping;
   bool converged = false;
@@ -654,19 +660,45 @@ std::optional<PatternFit> refine_pattern(const cv::Mat& gray, const Homography& 
     }
   }
   if (!converged || !(current.cost < start_cost)) return std::nullopt;
-  const Light& light = current.light;
-  const double sigma_px = current.sigma_px;
-  const Eigen::Matrix3d& image_to_grid = current.image_to_grid;
-  const double squared_sum = current.squared_sum;
-  const double rms_after = std::sqrt(squared_sum / fit.size());
-  if (rms_after > kMaxRelativeRms * std::abs(light(3)) ||
-      rms_after > kMaxNoiseRms * noise_grey + kModelRelativeRms * std::abs(light(3))) {
+  return current;
+}
+
+}  // namespace
+
+std::optional<PatternFit> refine_pattern(const cv::Mat& gray, const Homography& grid_to_image,
+                                         const MarkerFamily& family, std::uint64_t sampled_code,
+                                         double max_corner_shift_cells, double noise_grey) {
+  const int cells = family.grid_cells();
+  const Pattern pattern(family, sampled_code);
+  const Eigen::Matrix3d start_image_to_grid = grid_to_image.matrix().inverse();
+  if (!start_image_to_grid.allFinite()) return std::nullopt;
+  const StartSquare square = start_square(grid_to_image, cells);
+  if (!(square.side_px > 0)) return std::nullopt;
+  std::vector<Pixel> pixels =
+      edge_pixels(gray, grid_to_image, start_image_to_grid, pattern, square);
+  if (pixels.size() < kMinPixels) return std::nullopt;
+
+  const double start_sigma_px =
+      square.side_px < kBlurSearchFromSidePx
+          ? kStartSigmasPx[0]
+          : start_blur_sigma_px(pattern, cells, pixels, start_image_to_grid);
+  Fit fit(pattern, cells, std::move(pixels));
+  double rms_before = 0;
+  const std::optional<Pass> fitted =
+      minimise(fit, cells, start_image_to_grid, start_sigma_px, rms_before);
+  if (!fitted) return std::nullopt;
+
+  const double contrast = std::abs(fitted->light(3));
+  const double rms_after = std::sqrt(fitted->squared_sum / fit.size());
+  if (rms_after > kMaxRelativeRms * contrast ||
+      rms_after > kMaxNoiseRms * noise_grey + kModelRelativeRms * contrast) {
     return std::nullopt;
   }
-  if (!(max_distance(current.corners, start_corners) <= max_corner_shift_cells * cell_px)) {
+  if (!(max_distance(fitted->corners, square.corners) <= max_corner_shift_cells * square.cell_px)) {
     return std::nullopt;
   }
-  return PatternFit{Homography(image_to_grid.inverse()), sigma_px, rms_before, rms_after};
+  return PatternFit{Homography(fitted->image_to_grid.inverse()), fitted->sigma_px, rms_before,
+                    rms_after};
 }
 
 }  // namespace waymark::internal
