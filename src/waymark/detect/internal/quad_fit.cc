@@ -27,6 +27,21 @@ constexpr int kMinCloserRunPoints = 32;
 
 Eigen::Vector2d to_vec(const cv::Point& p) { return Eigen::Vector2d(p.x, p.y); }
 
+// fit_quad()'s buffers, one set per thread, kept between calls: the search calls it for every
+// blob, and a dozen small vectors allocated afresh each time cost a sixth of the fit.
+struct QuadFitBuffers {
+  std::vector<cv::Point> hull_points;
+  std::vector<cv::Point> simplified;
+  std::vector<int> kept;
+  std::vector<Eigen::Vector2d> run;
+  std::vector<Eigen::Vector2d> inliers;
+};
+
+QuadFitBuffers& buffers() {
+  thread_local QuadFitBuffers buffers;
+  return buffers;
+}
+
 // Indices (into the contour) of the four hull vertices spanning the largest quad, in contour
 // order.
 std::optional<std::array<int, 4>> largest_inscribed_quad(std::span<const cv::Point> contour,
@@ -34,12 +49,13 @@ std::optional<std::array<int, 4>> largest_inscribed_quad(std::span<const cv::Poi
                                                          double min_side_px) {
   if (hull.size() < 4) return std::nullopt;
   // A ragged or rounded boundary has many hull vertices; simplifying the hull keeps the corners.
-  std::vector<cv::Point> hull_points;
-  hull_points.reserve(hull.size());
+  std::vector<cv::Point>& hull_points = buffers().hull_points;
+  hull_points.clear();
   for (int i : hull) hull_points.push_back(contour[static_cast<std::size_t>(i)]);
   double epsilon = std::max(0.5, 0.02 * min_side_px);
-  std::vector<cv::Point> simplified;
-  std::vector<int> kept;
+  std::vector<cv::Point>& simplified = buffers().simplified;
+  std::vector<int>& kept = buffers().kept;
+  kept.clear();
   for (int attempt = 0; attempt < 6; ++attempt) {
     simplified.clear();
     cv::approxPolyDP(hull_points, simplified, epsilon, true);
@@ -133,7 +149,8 @@ std::optional<Line2> robust_side_line(const std::vector<Eigen::Vector2d>& run) {
   if (best_support < std::max(3, static_cast<int>(kMinInlierFraction * n))) return std::nullopt;
   Line2 line = best_line;
   for (int pass = 0; pass < 2; ++pass) {
-    std::vector<Eigen::Vector2d> inliers;
+    std::vector<Eigen::Vector2d>& inliers = buffers().inliers;
+    inliers.clear();
     for (const Eigen::Vector2d& p : run) {
       if (std::abs(line.signed_distance(p)) <= kInlierDistancePx) inliers.push_back(p);
     }
@@ -158,8 +175,8 @@ std::optional<Quad> fit_quad(std::span<const cv::Point> contour, std::span<const
   for (int k = 0; k < 4; ++k) {
     const int begin = (*corners)[k];
     const int end = k == 3 ? (*corners)[0] + n : (*corners)[k + 1];
-    std::vector<Eigen::Vector2d> run;
-    run.reserve(static_cast<std::size_t>(end - begin + 1));
+    std::vector<Eigen::Vector2d>& run = buffers().run;
+    run.clear();
     for (int i = begin; i <= end; ++i)
       run.push_back(to_vec(contour[static_cast<std::size_t>(i % n)]));
     const std::optional<Line2> line = robust_side_line(run);
