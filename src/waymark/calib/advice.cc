@@ -5,6 +5,8 @@
 #include <numbers>
 #include <sstream>
 
+#include <waymark/core/statistics.h>
+
 namespace waymark {
 namespace {
 
@@ -97,8 +99,7 @@ void advise_blur(const CalibrationResult& result, const std::vector<CalibrationV
     if (views[fit.view_index].blur_px >= 0) blurs.push_back(views[fit.view_index].blur_px);
   }
   if (blurs.empty()) return;
-  std::nth_element(blurs.begin(), blurs.begin() + blurs.size() / 2, blurs.end());
-  const double limit = std::max(kBlurFloorPx, kBlurMedianFactor * blurs[blurs.size() / 2]);
+  const double limit = std::max(kBlurFloorPx, kBlurMedianFactor * upper_median(blurs));
   std::vector<std::string> blurred;
   for (const CalibrationView& view : views) {
     if (view.blur_px > limit) blurred.push_back(view.source);

@@ -5,6 +5,7 @@
 #include <sstream>
 
 #include <waymark/core/error.h>
+#include <waymark/core/statistics.h>
 
 namespace waymark {
 
@@ -28,18 +29,14 @@ std::vector<RejectedView> find_outlier_views(const CameraFit& fit,
   if (!options.enabled || fit.views.empty()) return rejected;
   std::vector<double> errors;
   for (const ViewFit& view : fit.views) errors.push_back(view.rms_px);
-  std::nth_element(errors.begin(), errors.begin() + errors.size() / 2, errors.end());
-  double median = errors[errors.size() / 2];
-  if (errors.size() % 2 == 0) {
-    median = 0.5 * (median + *std::max_element(errors.begin(), errors.begin() + errors.size() / 2));
-  }
-  const double limit = std::max(options.median_factor * median, options.min_rms_px);
+  const double median_rms_px = median(errors);
+  const double limit = std::max(options.median_factor * median_rms_px, options.min_rms_px);
   for (const ViewFit& view : fit.views) {
     if (view.rms_px <= limit) continue;
     std::ostringstream reason;
     reason.precision(3);
     reason << "reprojection RMS " << view.rms_px << " px is above " << options.median_factor
-           << " x the median view (" << median << " px) and above " << options.min_rms_px
+           << " x the median view (" << median_rms_px << " px) and above " << options.min_rms_px
            << " px: the corners were likely misdetected, or the board moved or was blurred";
     rejected.push_back({view.view_index, view.source, view.rms_px, reason.str()});
   }

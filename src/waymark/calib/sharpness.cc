@@ -5,6 +5,7 @@
 #include <numbers>
 
 #include <waymark/core/error.h>
+#include <waymark/core/statistics.h>
 
 namespace waymark {
 namespace {
@@ -81,8 +82,7 @@ double estimate_edge_blur_px(const cv::Mat& gray, const CheckerboardGrid& grid,
   }
   std::erase_if(blurs, [](double b) { return b < 0; });
   if (blurs.empty()) return -1;
-  std::nth_element(blurs.begin(), blurs.begin() + blurs.size() / 2, blurs.end());
-  return blurs[blurs.size() / 2];
+  return upper_median(blurs);
 }
 
 }  // namespace waymark

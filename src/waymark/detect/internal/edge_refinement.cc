@@ -7,6 +7,7 @@
 #include <vector>
 
 #include <waymark/core/bilinear.h>
+#include <waymark/core/statistics.h>
 #include <waymark/detect/internal/line_fit.h>
 #include <waymark/detect/internal/median_of_five.h>
 
@@ -40,15 +41,6 @@ constexpr int kSharpWindowPx = 2;
 constexpr double kSmallCellSpacingPx = 0.5;
 constexpr double kSmallCellReachFraction = 0.6;
 constexpr double kSmallCellMinReachPx = 1.5;
-
-// The median of `values`, sorted partly in `scratch`.
-double median(const std::vector<double>& values, std::vector<double>& scratch) {
-  scratch.assign(values.begin(), values.end());
-  const std::size_t mid = scratch.size() / 2;
-  std::nth_element(scratch.begin(), scratch.begin() + static_cast<std::ptrdiff_t>(mid),
-                   scratch.end());
-  return scratch[mid];
-}
 
 // Levels are taken over a window of this many neighbouring profiles.
 constexpr int kLevelWindow = 5;
@@ -115,7 +107,7 @@ struct SideBuffers {
   std::vector<Eigen::Vector2d> points;
   std::vector<double> residuals;
   std::vector<Eigen::Vector2d> inliers;
-  std::vector<double> sorted;  // median()'s
+  std::vector<double> sorted;  // upper_median()'s scratch
 };
 
 // The edge's offset from the middle of `greys` (spaced `spacing` px, half-width `reach` px) from
@@ -236,8 +228,8 @@ struct SideEdge {
 };
 std::optional<SideEdge> side_edge(SideBuffers& buffers, int reach_px) {
   SideEdge edge;
-  edge.step_grey =
-      median(buffers.light_ends, buffers.sorted) - median(buffers.dark_ends, buffers.sorted);
+  edge.step_grey = upper_median(buffers.light_ends, buffers.sorted) -
+                   upper_median(buffers.dark_ends, buffers.sorted);
   if (edge.step_grey < kMinStepGrey) return std::nullopt;
   const std::size_t samples = static_cast<std::size_t>(2 * reach_px + 1);
   buffers.widths.clear();
@@ -248,7 +240,7 @@ std::optional<SideEdge> side_edge(SideBuffers& buffers, int reach_px) {
       steepest = std::max(steepest, greys[k + 1] - greys[k]);
     buffers.widths.push_back(steepest > 0 ? edge.step_grey / steepest : 2 * reach_px + 1.0);
   }
-  edge.width_px = median(buffers.widths, buffers.sorted);
+  edge.width_px = upper_median(buffers.widths, buffers.sorted);
   return edge;
 }
 
@@ -426,7 +418,8 @@ std::optional<Line2> fit_side_line(SideBuffers& buffers, int min_points) {
     for (const Eigen::Vector2d& p : buffers.points) {
       buffers.residuals.push_back(std::abs(line->signed_distance(p)));
     }
-    const double limit = std::max(0.25, 2.5 * 1.4826 * median(buffers.residuals, buffers.sorted));
+    const double limit =
+        std::max(0.25, 2.5 * 1.4826 * upper_median(buffers.residuals, buffers.sorted));
     buffers.inliers.clear();
     for (std::size_t i = 0; i < buffers.points.size(); ++i) {
       if (buffers.residuals[i] <= limit) buffers.inliers.push_back(buffers.points[i]);

@@ -9,6 +9,8 @@
 #include <Eigen/Cholesky>
 #include <Eigen/LU>
 
+#include <waymark/core/statistics.h>
+
 namespace waymark::internal {
 namespace {
 
@@ -600,11 +602,8 @@ std::optional<Pass> minimise(Fit& fit, int cells, const Eigen::Matrix3d& start_i
     }
     if (fit.huber_grey == 0) {
       // The Huber scale, once, from the residuals at the start.
-      std::vector<double> residuals = fit.abs_residuals(pass.shades, pass.light);
-      const std::size_t mid = residuals.size() / 2;
-      std::nth_element(residuals.begin(), residuals.begin() + static_cast<std::ptrdiff_t>(mid),
-                       residuals.end());
-      fit.huber_grey = std::max(kMinHuberGrey, kHuberSigmas * 1.4826 * residuals[mid]);
+      const double median_residual = upper_median(fit.abs_residuals(pass.shades, pass.light));
+      fit.huber_grey = std::max(kMinHuberGrey, kHuberSigmas * 1.4826 * median_residual);
     }
     pass.cost = fit.cost(pass.shades, pass.light, pass.squared_sum);
     return true;
