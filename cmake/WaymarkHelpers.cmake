@@ -17,7 +17,7 @@ endfunction()
 
 # waymark_add_module(NAME SOURCES ... DEPENDS ...)
 # Adds the library waymark_<NAME> (alias waymark::<NAME>) from the module folder. DEPENDS names
-# the waymark modules below it (DESIGN.md's order) and any external targets; nothing else is
+# the waymark modules below it (docs/ARCHITECTURE.md's order) and any external targets; nothing else is
 # linked, so a module that reaches upward fails to build.
 function(waymark_add_module name)
   cmake_parse_arguments(ARG "" "" "SOURCES;DEPENDS" ${ARGN})
@@ -42,7 +42,7 @@ function(waymark_add_module name)
     PATTERN "tables" EXCLUDE)
 endfunction()
 
-# The peers (DESIGN.md: other projects' detectors that bench/ and some tests compare against) and
+# The peers (docs/ARCHITECTURE.md: other projects' detectors that bench/ and some tests compare against) and
 # the Debian package of each; the top-level CMakeLists finds them (cmake/Find<peer>.cmake).
 set(WAYMARK_PEER_PACKAGE_AprilTag libapriltag-dev)
 set(WAYMARK_PEER_PACKAGE_Mrgingham libmrgingham-dev)
@@ -67,7 +67,7 @@ function(waymark_peers_found result what)
 endfunction()
 
 # waymark_add_test(MODULE FILE [EXHAUSTIVE] [PEERS ...] [DEPENDS ...]): one gtest executable per test file,
-# registered as one ctest named module/file (STYLE.md). One process per file rather than per test
+# registered as one ctest named module/file (docs/ARCHITECTURE.md, "How the code is written"). One process per file rather than per test
 # case: every process pays OpenCV's start-up, which dominates under the sanitizers. EXHAUSTIVE
 # labels a test that goes through every code of every family (minutes under the sanitizers,
 # which it would only repeat on the paths the other tests take): `ctest -LE exhaustive` skips it.

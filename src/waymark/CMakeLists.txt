@@ -1,4 +1,4 @@
-# Modules in DESIGN.md's layering order: each links only the ones above it. print (pages of
+# Modules in docs/ARCHITECTURE.md's layering order: each links only the ones above it. print (pages of
 # markers and boards, their layout on paper and the SVG/PDF/PNG writers) comes after boards: it
 # moved out of markers, boards and io so that markers, detect and boards link no io (files, video,
 # YAML); a target's own image (core/target_print.h: print_marker, print_charuco_board,

@@ -7,8 +7,8 @@
 //     white square as printed (cv::aruco::CharucoBoard::create's ids 0..N-1), each marker
 //     upright (its top-left corner toward the board's top-left).
 // This is the print only; detecting and solving a ChArUco board as one target is to come.
-// The board frame is that of every planar target (DESIGN.md): origin at the centre of the
-// squares, x right, y up as printed, z out of the printed face.
+// The board frame is that of every planar target (docs/ARCHITECTURE.md): origin at the centre of
+// the squares, x right, y up as printed, z out of the printed face.
 
 #include <string>
 

@@ -1,10 +1,10 @@
 #pragma once
 // A checkerboard target: its inner-corner grid, its square side, and its geometry in the board
-// frame. Conventions (DESIGN.md): the grid is COLSxROWS inner corners (OpenCV's), so the board
-// has (COLS+1)x(ROWS+1) squares; printed with a black top-left square; the board frame has its
-// origin at the true centre (the intersection of the diagonals), x right, y up as printed, z out
-// of the printed face. Corners are numbered row by row from the top-left inner corner:
-// index = row * cols + col.
+// frame. Conventions (docs/ARCHITECTURE.md): the grid is COLSxROWS inner corners (OpenCV's), so the
+// board has (COLS+1)x(ROWS+1) squares; printed with a black top-left square; the board frame has
+// its origin at the true centre (the intersection of the diagonals), x right, y up as printed, z
+// out of the printed face. Corners are numbered row by row from the top-left inner corner: index =
+// row * cols + col.
 
 #include <string>
 #include <vector>

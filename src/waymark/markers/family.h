@@ -23,9 +23,9 @@
 // OpenCV's by a half turn about z. Tags printed by AprilTag's own tools (apriltag-imgs,
 // apriltag_to_image) match ours exactly.
 //
-// Marker size (DESIGN.md). A marker's size is the side of its printed square: the outer edge of
-// its outermost cells, quiet zone excluded, for every family. The printed square is the grid of
-// grid_cells() x grid_cells() cells:
+// Marker size (docs/ARCHITECTURE.md). A marker's size is the side of its printed square: the outer
+// edge of its outermost cells, quiet zone excluded, for every family. The printed square is the
+// grid of grid_cells() x grid_cells() cells:
 //   * ArUco families and classic AprilTags (16h5 .. 36h11): the outer edge of the black border.
 //     AprilTag's total_width counts one more ring of white cells; that ring is quiet zone, not
 //     part of the square (apriltag_36h11: total_width 10, printed square 8 cells).

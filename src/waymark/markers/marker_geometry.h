@@ -1,6 +1,6 @@
 #pragma once
-// Where a marker's corners lie in its own frame (DESIGN.md): origin at the centre of the printed
-// square, x right, y up as printed, z out of the printed face; corners ordered top-left,
+// Where a marker's corners lie in its own frame (docs/ARCHITECTURE.md): origin at the centre of the
+// printed square, x right, y up as printed, z out of the printed face; corners ordered top-left,
 // top-right, bottom-right, bottom-left as printed.
 
 #include <array>

@@ -1,6 +1,6 @@
 #pragma once
 // A random generator seeded from the running test's name, so a test's randomness does not depend
-// on which tests ran before it (STYLE.md).
+// on which tests ran before it (docs/ARCHITECTURE.md, "How the code is written").
 
 #include <cstdint>
 #include <random>

@@ -1,10 +1,9 @@
 #pragma once
 // What the synthetic renderer draws: planar targets seen by a camera, over a background, under
 // a lighting model, with blur, sensor noise, sharpening, occluders and JPEG compression. Every
-// field is in
-// the conventions of DESIGN.md (pixel (0,0) is the centre of the top-left pixel; grey levels
-// 0 = black .. 255 = white; metres and the camera frame of OpenCV). A Scene is a plain value:
-// build one in code, or load one from a YAML scene file (sim/scene_file.h).
+// field is in the conventions of docs/ARCHITECTURE.md (pixel (0,0) is the centre of the top-left
+// pixel; grey levels 0 = black .. 255 = white; metres and the camera frame of OpenCV). A Scene is
+// a plain value: build one in code, or load one from a YAML scene file (sim/scene_file.h).
 //
 // The image is formed in this order, which is also the order of the fields' effects:
 //   1. targets over the background (box-filtered pixels, exact geometry) -> 0..255
