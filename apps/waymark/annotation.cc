@@ -1,6 +1,7 @@
 #include "annotation.h"
 
 #include <cstdio>
+#include <string_view>
 #include <system_error>
 
 #include <opencv2/imgcodecs.hpp>
@@ -10,14 +11,62 @@
 #include <waymark/io/atomic_file.h>
 
 namespace waymark::cli {
+namespace {
 
-void prepare_annotate_dir(const std::filesystem::path& dir) {
-  std::error_code ec;
-  if (std::filesystem::exists(dir, ec) && !std::filesystem::is_directory(dir, ec)) {
-    throw IoError("--annotate " + dir.string() + " is a file, not a folder");
+constexpr std::string_view kCameraPrefix = "camera:";
+
+// The n-th frame of the sequence `stem`.
+std::string sequence_frame_name(const std::string& stem, long long n) {
+  char number[24];
+  std::snprintf(number, sizeof number, "_%04lld", n);
+  return stem + number;
+}
+
+}  // namespace
+
+std::string annotated_frame_name(const Frame& frame) {
+  const std::string& source = frame.source;
+  if (source.rfind(kCameraPrefix, 0) == 0) {
+    return sequence_frame_name("camera" + source.substr(kCameraPrefix.size()), frame.index) +
+           ".png";
   }
-  std::filesystem::create_directories(dir, ec);
-  if (ec) throw IoError("cannot create the folder " + dir.string() + ": " + ec.message());
+  // A frame of a sequence: "<path>#<frame number>" (frame_source.h).
+  const std::size_t hash = source.rfind('#');
+  if (hash != std::string::npos && hash + 1 < source.size() &&
+      source.find_first_not_of("0123456789", hash + 1) == std::string::npos) {
+    const std::string stem = std::filesystem::path(source.substr(0, hash)).stem().string();
+    return sequence_frame_name(stem, std::stoll(source.substr(hash + 1))) + ".png";
+  }
+  return std::filesystem::path(source).stem().string() + ".png";
+}
+
+AnnotationFolder::AnnotationFolder(std::filesystem::path dir) : dir_(std::move(dir)) {
+  std::error_code ec;
+  if (std::filesystem::exists(dir_, ec) && !std::filesystem::is_directory(dir_, ec)) {
+    throw IoError("--annotate " + dir_.string() + " is a file, not a folder");
+  }
+  std::filesystem::create_directories(dir_, ec);
+  if (ec) throw IoError("cannot create the folder " + dir_.string() + ": " + ec.message());
+}
+
+void AnnotationFolder::write(const Frame& frame, const cv::Mat& canvas) {
+  std::string name = annotated_frame_name(frame);
+  if (!used_names_.insert(name).second) {
+    const std::filesystem::path first(name);
+    name = first.stem().string() + "-" + std::to_string(frame.index) + ".png";
+    used_names_.insert(name);
+  }
+  const std::filesystem::path path = dir_ / name;
+  std::error_code ec;
+  if (std::filesystem::equivalent(path, frame.source, ec)) {
+    throw IoError("--annotate " + dir_.string() + " would overwrite the input " + frame.source +
+                  " with its annotated frame; give another folder");
+  }
+  write_file_atomically(path, [&](const std::filesystem::path& temporary) {
+    if (!cv::imwrite(temporary.string(), canvas)) {
+      throw IoError("cannot write the annotated frame " + path.string());
+    }
+  });
 }
 
 cv::Mat annotation_canvas(const Frame& frame) {
@@ -28,17 +77,6 @@ cv::Mat annotation_canvas(const Frame& frame) {
     cv::cvtColor(frame.gray, canvas, cv::COLOR_GRAY2BGR);
   }
   return canvas;
-}
-
-void write_annotated_frame(const std::filesystem::path& dir, const Frame& frame,
-                           const cv::Mat& canvas) {
-  char name[32];
-  std::snprintf(name, sizeof name, "frame_%06d.png", frame.index);
-  write_file_atomically(dir / name, [&](const std::filesystem::path& temporary) {
-    if (!cv::imwrite(temporary.string(), canvas)) {
-      throw IoError("cannot write the annotated frame " + (dir / name).string());
-    }
-  });
 }
 
 }  // namespace waymark::cli

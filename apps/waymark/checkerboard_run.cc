@@ -21,7 +21,7 @@
 namespace waymark::cli {
 namespace {
 
-void write_annotation(const std::filesystem::path& dir, const Frame& frame,
+void write_annotation(AnnotationFolder& folder, const Frame& frame,
                       const CheckerboardFrameReport& report, const std::optional<Camera>& camera,
                       double axis_length_m) {
   cv::Mat canvas = annotation_canvas(frame);
@@ -33,7 +33,7 @@ void write_annotation(const std::filesystem::path& dir, const Frame& frame,
     if (report.centre_px)
       draw_cross(canvas, *report.centre_px, cv::Scalar(0, 255, 255), 12, "centre");
   }
-  write_annotated_frame(dir, frame, canvas);
+  folder.write(frame, canvas);
 }
 
 }  // namespace
@@ -44,7 +44,8 @@ void run_checkerboard(FrameSource& source, const Checkerboard& board,
   if (options.smooth && !options.camera) {
     throw InvalidArgument("--smooth filters the pose and needs a camera (waymark pose)");
   }
-  if (options.annotate_dir) prepare_annotate_dir(*options.annotate_dir);
+  std::optional<AnnotationFolder> annotations;
+  if (options.annotate_dir) annotations.emplace(*options.annotate_dir);
   const CheckerboardDetector detector(board.grid());
   const std::vector<Eigen::Vector3d> corners_in_board = board.corners_in_board();
   const int corner_count = board.grid().corner_count();
@@ -113,9 +114,8 @@ void run_checkerboard(FrameSource& source, const Checkerboard& board,
     }
 
     write_record(report);
-    if (options.annotate_dir) {
-      write_annotation(*options.annotate_dir, *frame, report, options.camera, 2 * board.square_m());
-    }
+    if (annotations)
+      write_annotation(*annotations, *frame, report, options.camera, 2 * board.square_m());
     if (on_frame) on_frame(outcome);
   }
   if (unreadable > 0) throw UnreadableFrames(unreadable);

@@ -115,7 +115,8 @@ void add_demo_command(CLI::App& app) {
       "demo",
       "Built-in example: a go-kart closing in on a checkerboard, tracked and checked "
       "against the ground truth");
-  cmd->add_option("--out", *out_dir, "folder for the annotated frames")->capture_default_str();
+  cmd->add_option("--out", *out_dir, "folder for the annotated frames (demo_0000.png ...)")
+      ->capture_default_str();
   cmd->callback([out_dir] {
     const Camera camera = Camera::from_horizontal_fov_deg(70, 640, 480);
     const Checkerboard board({8, 5}, 0.05);

@@ -63,7 +63,8 @@ void add_detect_command(CLI::App& app) {
   add_full_precision_flag(*cmd, args->full_precision);
   cmd->add_option("--annotate", args->annotate_dir,
                   "write each frame with numbered corners (and the board's centre or the "
-                  "markers' ids) drawn into this folder");
+                  "markers' ids) drawn into this folder, named after its source: left01.jpg -> "
+                  "left01.png, a video's frame 17 -> <video>_0017.png");
   cmd->callback([args] {
     if (args->target.empty() && args->families.empty()) {
       throw InvalidArgument(

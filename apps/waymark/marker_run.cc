@@ -18,7 +18,7 @@ namespace waymark::cli {
 namespace {
 
 // Numbered corners (0 = top-left as printed) and the family and id at the marker's centre.
-void write_annotation(const std::filesystem::path& dir, const Frame& frame,
+void write_annotation(AnnotationFolder& folder, const Frame& frame,
                       const MarkerFrameReport& report) {
   cv::Mat canvas = annotation_canvas(frame);
   for (const MarkerDetection& m : report.markers) {
@@ -30,7 +30,7 @@ void write_annotation(const std::filesystem::path& dir, const Frame& frame,
     label += std::to_string(m.id);
     draw_cross(canvas, centre, cv::Scalar(0, 255, 255), 6, label);
   }
-  write_annotated_frame(dir, frame, canvas);
+  folder.write(frame, canvas);
 }
 
 void write_record(const MarkerFrameReport& report, bool full_precision, JsonLinesWriter& json,
@@ -46,7 +46,8 @@ void write_record(const MarkerFrameReport& report, bool full_precision, JsonLine
 
 void run_markers(FrameSource& source, const MarkerRunOptions& options, std::ostream& out) {
   const MarkerDetector detector(options.detector);
-  if (options.annotate_dir) prepare_annotate_dir(*options.annotate_dir);
+  std::optional<AnnotationFolder> annotations;
+  if (options.annotate_dir) annotations.emplace(*options.annotate_dir);
   JsonLinesWriter json(out);
   std::optional<CsvWriter> csv;
   if (options.csv) csv.emplace(out, marker_csv_header());
@@ -68,7 +69,7 @@ void run_markers(FrameSource& source, const MarkerRunOptions& options, std::ostr
     report.detect_ms =
         std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
     write_record(report, options.full_precision, json, csv);
-    if (options.annotate_dir) write_annotation(*options.annotate_dir, *frame, report);
+    if (annotations) write_annotation(*annotations, *frame, report);
   }
   if (unreadable > 0) throw UnreadableFrames(unreadable);
 }

@@ -37,7 +37,9 @@ void add_pose_command(CLI::App& app) {
   cmd->add_flag("--smooth", args->smooth,
                 "filter the pose over time (removes jitter, follows motion; resets when lost)");
   cmd->add_option("--annotate", args->annotate_dir,
-                  "write each frame with corners, board axes and centre drawn into this folder");
+                  "write each frame with corners, board axes and centre drawn into this folder, "
+                  "named after its source: left01.jpg -> left01.png, a video's frame 17 -> "
+                  "<video>_0017.png");
   cmd->callback([args] {
     const Checkerboard board = parse_checkerboard_spec(args->target);
     CheckerboardRunOptions options;

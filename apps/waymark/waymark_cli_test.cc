@@ -169,13 +169,53 @@ TEST_F(CliTest, CsvHasHeaderAndOneRowPerFrame) {
   EXPECT_NE(row1.find(",false,"), std::string::npos);
 }
 
-TEST_F(CliTest, AnnotateWritesOneImagePerFrame) {
-  const CliRun r = run("detect --target checkerboard:9x6:25mm --annotate " +
-                       (dir_ / "ann").string() + " " + (kOpenCvData / "left01.jpg").string());
+TEST_F(CliTest, AnnotatedFramesAreNamedAfterTheirSource) {
+  const CliRun r =
+      run("detect --target checkerboard:9x6:25mm --annotate " + (dir_ / "ann").string() + " " +
+          (kOpenCvData / "left01.jpg").string() + " " + (kOpenCvData / "left02.jpg").string());
   ASSERT_EQ(r.exit_code, 0) << r.err;
-  const cv::Mat image = cv::imread((dir_ / "ann" / "frame_000000.png").string());
+  const cv::Mat image = cv::imread((dir_ / "ann" / "left01.png").string());
   ASSERT_FALSE(image.empty());
   EXPECT_EQ(image.cols, 640);
+  EXPECT_TRUE(fs::exists(dir_ / "ann" / "left02.png"));
+}
+
+TEST_F(CliTest, AnnotatedVideoFramesCarryTheirFrameNumber) {
+  // opencv-doc's Megamind.avi has 270 frames.
+  const CliRun r = run("detect --family apriltag_36h11 --annotate " + (dir_ / "ann").string() +
+                       " " + (kOpenCvData / "Megamind.avi").string());
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  for (const char* name : {"Megamind_0000.png", "Megamind_0100.png", "Megamind_0269.png"}) {
+    EXPECT_TRUE(fs::exists(dir_ / "ann" / name)) << name;
+  }
+  EXPECT_EQ(std::distance(fs::directory_iterator(dir_ / "ann"), fs::directory_iterator{}), 270);
+}
+
+TEST_F(CliTest, AnnotatedFramesOfOneNameBothKept) {
+  // Two inputs with one stem (x.png in two folders) give x.png and x-1.png (the frame index).
+  const cv::Mat photo = cv::imread((kOpenCvData / "left01.jpg").string());
+  fs::create_directories(dir_ / "a");
+  fs::create_directories(dir_ / "b");
+  ASSERT_TRUE(cv::imwrite((dir_ / "a" / "x.png").string(), photo));
+  ASSERT_TRUE(cv::imwrite((dir_ / "b" / "x.png").string(), photo));
+  const CliRun r =
+      run("detect --target checkerboard:9x6:25mm --annotate " + (dir_ / "ann").string() + " " +
+          (dir_ / "a" / "x.png").string() + " " + (dir_ / "b" / "x.png").string());
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_TRUE(fs::exists(dir_ / "ann" / "x.png"));
+  EXPECT_TRUE(fs::exists(dir_ / "ann" / "x-1.png"));
+}
+
+TEST_F(CliTest, AnnotatingIntoTheInputFolderNeverOverwritesAnInput) {
+  const cv::Mat photo = cv::imread((kOpenCvData / "left01.jpg").string());
+  ASSERT_TRUE(cv::imwrite((dir_ / "in.png").string(), photo));
+  const auto before = fs::file_size(dir_ / "in.png");
+  const CliRun r = run("detect --target checkerboard:9x6:25mm --annotate " + dir_.string() + " " +
+                       (dir_ / "in.png").string());
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_NE(r.err.find("would overwrite the input"), std::string::npos) << r.err;
+  EXPECT_EQ(fs::file_size(dir_ / "in.png"), before);
+  EXPECT_EQ(cv::norm(cv::imread((dir_ / "in.png").string()), photo, cv::NORM_INF), 0);
 }
 
 TEST_F(CliTest, BadInputFailsWithAMessage) {
@@ -507,7 +547,7 @@ TEST_F(CliTest, DemoTracksTheWholeSequenceWithinTheAccuracyPromise) {
     ASSERT_TRUE(frame["detected"].get<bool>());
     EXPECT_TRUE(frame["boards"][0]["smoothed"].get<bool>());
   }
-  EXPECT_TRUE(fs::exists(dir_ / "demo" / "frame_000089.png"));
+  EXPECT_TRUE(fs::exists(dir_ / "demo" / "demo_0089.png"));
   EXPECT_NE(r.err.find("90 of 90 frames detected"), std::string::npos) << r.err;
   // The distance shrinks from 3 m to 0.5 m along the sequence.
   EXPECT_NEAR(lines.front()["boards"][0]["distance_m"].get<double>(), 3.0, 0.1);
