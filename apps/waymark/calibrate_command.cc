@@ -24,16 +24,18 @@ void add_calibrate_command(CLI::App& app) {
     std::string output;
     std::string model = "k1k2p1p2k3";
     int every = 1;
+    int views = 0;
     std::string ros_file;
     std::string camera_name = "camera";
     bool keep_outliers = false;
     bool full_precision = false;
   };
   auto args = std::make_shared<Args>();
-  CLI::App* cmd = app.add_subcommand(
-      "calibrate", "Calibrate the camera's intrinsics from images or a video of a checkerboard");
+  CLI::App* cmd = app.add_subcommand("calibrate",
+                                     "Calibrate the camera's intrinsics from images, a video or a "
+                                     "camera's view of a checkerboard");
   add_checkerboard_target_option(*cmd, args->target);
-  add_inputs_option(*cmd, args->inputs, /*live=*/false);
+  add_inputs_option(*cmd, args->inputs);
   cmd->add_option("-o,--output", args->output,
                   "camera file to write (OpenCV FileStorage: .yml, .xml or .json); the coverage "
                   "picture is written beside it as <name>_coverage.png")
@@ -41,6 +43,7 @@ void add_calibrate_command(CLI::App& app) {
   cmd->add_option("--model", args->model,
                   "distortion model: k1k2, k1k2p1p2k3 (default) or rational (k1..k6, p1, p2)");
   add_every_option(*cmd, args->every);
+  add_views_option(*cmd, args->views);
   add_full_precision_flag(*cmd, args->full_precision);
   cmd->add_option("--ros", args->ros_file, "also write a ROS camera_info YAML file");
   cmd->add_option("--camera-name", args->camera_name, "camera_name in the ROS file");
@@ -48,7 +51,9 @@ void add_calibrate_command(CLI::App& app) {
                 "keep every view instead of dropping those with outlying reprojection error");
   cmd->callback([args] {
     const Checkerboard board = parse_checkerboard_spec(args->target);
+    require_views_for_cameras(args->inputs, args->views);
     ImageCalibrationOptions options;
+    options.max_views = args->views;
     options.calibration.model = parse_distortion_model(args->model);
     options.calibration.outliers.enabled = !args->keep_outliers;
     CalibrationOutputs outputs;
@@ -71,7 +76,7 @@ void add_calibrate_command(CLI::App& app) {
     const auto unreadable = calibration.detected.unreadable_frames.size();
     if (unreadable > 0) throw UnreadableFrames(static_cast<int>(unreadable));
   });
-  cmd->footer(std::string(kExitCodesHelp) +
+  cmd->footer(std::string(kLengthHelp) + "\n" + kExitCodesHelp +
               "\nA calibration made with unreadable frames left out is written all the same.\n");
 }
 

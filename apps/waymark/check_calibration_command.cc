@@ -24,6 +24,7 @@ void add_check_calibration_command(CLI::App& app) {
     std::string target;
     std::vector<std::string> inputs;
     int every = 1;
+    int views = 0;
     bool full_precision = false;
   };
   auto args = std::make_shared<Args>();
@@ -32,18 +33,21 @@ void add_check_calibration_command(CLI::App& app) {
       "Report a calibration's reprojection error on new images of a checkerboard");
   add_camera_option(*cmd, args->camera_file);
   add_checkerboard_target_option(*cmd, args->target);
-  add_inputs_option(*cmd, args->inputs, /*live=*/false);
+  add_inputs_option(*cmd, args->inputs);
   add_every_option(*cmd, args->every);
+  add_views_option(*cmd, args->views);
   add_full_precision_flag(*cmd, args->full_precision);
   cmd->callback([args] {
     const Checkerboard board = parse_checkerboard_spec(args->target);
+    require_views_for_cameras(args->inputs, args->views);
     const Camera camera = load_camera(args->camera_file);
     FrameSourceOptions source_options;
     source_options.every = args->every;
     const std::unique_ptr<FrameSource> source = open_frame_source(args->inputs, source_options);
     ProgressLine progress;
     const CalibrationCheck check = check_calibration_images(
-        *source, camera, board, {}, [&](const DetectionProgress& p) { progress.show(p); });
+        *source, camera, board, {}, [&](const DetectionProgress& p) { progress.show(p); },
+        args->views);
     progress.end();
     write_calibration_check_report(std::cerr, check);
     std::cout << as_written(calibration_check_json(check), args->full_precision).dump(2) << "\n";
@@ -51,7 +55,7 @@ void add_check_calibration_command(CLI::App& app) {
       throw UnreadableFrames(static_cast<int>(check.unreadable_frames.size()));
     }
   });
-  cmd->footer(std::string(kExitCodesHelp) + "\n");
+  cmd->footer(std::string(kLengthHelp) + "\n" + kExitCodesHelp + "\n");
 }
 
 }  // namespace waymark::cli

@@ -22,11 +22,27 @@ void add_camera_option(CLI::App& cmd, std::string& camera_file) {
       ->required();
 }
 
-void add_inputs_option(CLI::App& cmd, std::vector<std::string>& inputs, bool live) {
-  cmd.add_option("inputs", inputs,
-                 live ? "image files, folders, video files or camera:N"
-                      : "image files, folders of images or video files")
-      ->required();
+void add_inputs_option(CLI::App& cmd, std::vector<std::string>& inputs) {
+  cmd.add_option("inputs", inputs, "image files, folders, video files or camera:N")->required();
+}
+
+void add_views_option(CLI::App& cmd, int& views) {
+  cmd.add_option("--views", views,
+                 "stop once this many views with the whole board are found (0: read every "
+                 "frame); needed with camera:N, e.g. --views 30 --every 15")
+      ->check(at_least(0))
+      ->capture_default_str();
+}
+
+void require_views_for_cameras(const std::vector<std::string>& inputs, int views) {
+  if (views > 0) return;
+  for (const std::string& input : inputs) {
+    if (input.rfind("camera:", 0) == 0) {
+      throw InvalidArgument(input +
+                            " never ends: give --views N, the number of board views to "
+                            "collect (e.g. --views 30 --every 15 for views half a second apart)");
+    }
+  }
 }
 
 void add_full_precision_flag(CLI::App& cmd, bool& full_precision) {

@@ -25,6 +25,10 @@ inline constexpr const char* kMarkerSizeHelp =
     "smaller border square; give that as SIDE border=LENGTH: marker:apriltag_41h12:0:border=50mm\n"
     "prints the same 90mm square as marker:apriltag_41h12:0:90mm.";
 
+// The unit rule, for the help of every command that takes a length.
+inline constexpr const char* kLengthHelp =
+    "Lengths carry their unit: 25mm, 2.5cm or 0.025m (a bare number is refused).";
+
 // Thrown once a run has done everything it could while some frames could not be read (a corrupt
 // or truncated image); their records or the report say which and why. main() exits with
 // kExitUnreadableFrames, so a script can tell a partial run from a whole one.
@@ -43,8 +47,12 @@ inline constexpr const char* kExitCodesHelp =
 CLI::Option* add_checkerboard_target_option(CLI::App& cmd, std::string& target,
                                             bool required = true);
 void add_camera_option(CLI::App& cmd, std::string& camera_file);
-// `live` says whether camera:N makes sense for the command (not for calibration).
-void add_inputs_option(CLI::App& cmd, std::vector<std::string>& inputs, bool live);
+void add_inputs_option(CLI::App& cmd, std::vector<std::string>& inputs);
+// --views N: how many views with a board calibrate and check-calibration collect before they stop
+// reading, which a camera (camera:N, whose frames never end) needs; 0 reads every frame.
+void add_views_option(CLI::App& cmd, int& views);
+// Throws InvalidArgument when an input is a camera and `views` sets no end.
+void require_views_for_cameras(const std::vector<std::string>& inputs, int views);
 // --full-precision: JSON numbers as computed, instead of rounded to their unit's meaningful
 // digits (rounded_by_unit).
 void add_full_precision_flag(CLI::App& cmd, bool& full_precision);

@@ -44,7 +44,7 @@ void add_detect_command(CLI::App& app) {
   // `--family apriltag_36h11 photos/*.jpg`.
   family->allow_extra_args(false);
   cmd->footer(std::string("A marker's corners_px are the corners of its printed square.\n") +
-              kMarkerSizeHelp + "\n\n" + kExitCodesHelp + "\n");
+              kMarkerSizeHelp + "\n" + kLengthHelp + "\n\n" + kExitCodesHelp + "\n");
   target->excludes(family);
   family->excludes(target);
   cmd->add_option("--decimate", args->decimation,
@@ -58,7 +58,7 @@ void add_detect_command(CLI::App& app) {
       ->check(in_range(1, 256))
       ->capture_default_str()
       ->needs(family);
-  add_inputs_option(*cmd, args->inputs, /*live=*/true);
+  add_inputs_option(*cmd, args->inputs);
   cmd->add_flag("--csv", args->csv, "write CSV instead of JSON lines");
   add_full_precision_flag(*cmd, args->full_precision);
   cmd->add_option("--annotate", args->annotate_dir,

@@ -31,7 +31,7 @@ void add_pose_command(CLI::App& app) {
       "pose", "Detect a target and give its 6-DOF pose in the camera frame, per frame");
   add_camera_option(*cmd, args->camera_file);
   add_checkerboard_target_option(*cmd, args->target);
-  add_inputs_option(*cmd, args->inputs, /*live=*/true);
+  add_inputs_option(*cmd, args->inputs);
   cmd->add_flag("--csv", args->csv, "write CSV instead of JSON lines");
   add_full_precision_flag(*cmd, args->full_precision);
   cmd->add_flag("--smooth", args->smooth,
@@ -52,7 +52,7 @@ void add_pose_command(CLI::App& app) {
     const std::unique_ptr<FrameSource> source = open_frame_source(args->inputs, {});
     run_checkerboard(*source, board, options, std::cout);
   });
-  cmd->footer(std::string(kExitCodesHelp) + "\n");
+  cmd->footer(std::string(kLengthHelp) + "\n" + kExitCodesHelp + "\n");
 }
 
 }  // namespace waymark::cli

@@ -93,7 +93,7 @@ void run_print(const PrintOptions& options) {
 // The convention, then every family name, wrapped to the width of the help text.
 std::string print_footer() {
   constexpr std::size_t kLineChars = 96;
-  std::string footer = std::string(kMarkerSizeHelp) + "\nFamilies:";
+  std::string footer = std::string(kMarkerSizeHelp) + "\n" + kLengthHelp + "\nFamilies:";
   std::size_t line_chars = footer.size() - footer.rfind('\n') - 1;
   for (const std::string_view name : marker_family_names()) {
     if (line_chars + 1 + name.size() > kLineChars) {

@@ -423,6 +423,39 @@ TEST_F(CliTest, UsageErrorsNameWhatTheUserTyped) {
   EXPECT_FALSE(fs::exists(dir_ / "m.png"));
 }
 
+TEST_F(CliTest, CalibratingFromACameraNeedsAnEnd) {
+  for (const std::string& verb :
+       {"calibrate -o " + (dir_ / "c.yml").string(),
+        "check-calibration --camera " + (kOpenCvData / "left_intrinsics.yml").string()}) {
+    const CliRun r = run(verb + " --target checkerboard:9x6:25mm camera:63");
+    EXPECT_EQ(r.exit_code, 2) << verb << "\n" << r.err;
+    EXPECT_NE(r.err.find("camera:63 never ends: give --views N"), std::string::npos) << r.err;
+  }
+  EXPECT_FALSE(fs::exists(dir_ / "c.yml"));
+  // With --views the camera is opened (none is connected here): a device error, not a hang.
+  const CliRun r = run("calibrate -o " + (dir_ / "c.yml").string() +
+                       " --views 20 --target checkerboard:9x6:25mm camera:63");
+  EXPECT_EQ(r.exit_code, 1) << r.err;
+  EXPECT_NE(r.err.find("camera:63 cannot be opened"), std::string::npos) << r.err;
+  EXPECT_EQ(r.err.find("WARN"), std::string::npos) << "OpenCV's own log leaked: " << r.err;
+}
+
+TEST_F(CliTest, HelpGivesInputsUnitsDefaultsAndRanges) {
+  const CliRun calibrate = run("calibrate --help");
+  EXPECT_NE(calibrate.out.find("camera:N"), std::string::npos) << calibrate.out;
+  EXPECT_NE(calibrate.out.find("--views"), std::string::npos) << calibrate.out;
+  for (const char* verb : {"detect", "pose", "print", "calibrate", "check-calibration"}) {
+    const CliRun r = run(std::string(verb) + " --help");
+    EXPECT_EQ(r.exit_code, 0) << verb;
+    EXPECT_NE(r.out.find("25mm, 2.5cm or 0.025m"), std::string::npos) << verb << "\n" << r.out;
+  }
+  const CliRun detect = run("detect --help");
+  EXPECT_NE(detect.out.find("--decimate INT:1-8=1"), std::string::npos) << detect.out;
+  EXPECT_NE(detect.out.find("--threads INT:1-256=1"), std::string::npos) << detect.out;
+  const CliRun print = run("print --help");
+  EXPECT_NE(print.out.find("--dpi INT:10-4800=300"), std::string::npos) << print.out;
+}
+
 TEST_F(CliTest, VersionIsPrinted) {
   const CliRun r = run("--version");
   EXPECT_EQ(r.exit_code, 0) << r.err;

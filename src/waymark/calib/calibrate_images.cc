@@ -14,6 +14,10 @@ void ImageCalibrationOptions::validate() const {
     throw InvalidArgument("coverage_cells_across must be >= 1, got " +
                           std::to_string(coverage_cells_across));
   }
+  if (max_views < 0) {
+    throw InvalidArgument("max_views must be >= 0 (0: every frame), got " +
+                          std::to_string(max_views));
+  }
 }
 
 ImageCalibration calibrate_detected_views(DetectedViews detected, const Checkerboard& board,
@@ -32,8 +36,9 @@ ImageCalibration calibrate_images(FrameSource& source, const Checkerboard& board
                                   const ImageCalibrationOptions& options,
                                   const DetectionProgressCallback& progress) {
   options.validate();
-  return calibrate_detected_views(detect_views(source, board, options.detector, progress), board,
-                                  options);
+  return calibrate_detected_views(
+      detect_views(source, board, options.detector, progress, nullptr, options.max_views), board,
+      options);
 }
 
 }  // namespace waymark

@@ -20,6 +20,9 @@ struct ImageCalibrationOptions {
   // Cells across the coverage grid (calib/coverage.h). More cells judge coverage more finely
   // and need more views to fill. >= 1, default 8.
   int coverage_cells_across = 8;
+  // Stop reading frames once this many views with a complete board are found (detect_views);
+  // needed for a camera, whose frames never end. 0, the default, reads every frame.
+  int max_views = 0;
 
   // Throws InvalidArgument naming the bad field.
   void validate() const;

@@ -76,6 +76,26 @@ TEST(CalibrateImages, RecoversTheRenderedLens) {
             << result.calibration.fit.rms_px << " px\n";
 }
 
+// A live camera never ends: max_views stops the reading once that many boards are found, and
+// the frames after are not read at all.
+TEST(CalibrateImages, MaxViewsStopsReadingOnceEnoughBoardsAreFound) {
+  const std::vector<cv::Mat>& images = rendered_views();
+  test::MatFrameSource source(images);
+  ImageCalibrationOptions options;
+  options.max_views = 12;
+  int frames_read = 0;
+  const ImageCalibration result =
+      calibrate_images(source, Checkerboard({9, 6}, 0.03), options,
+                       [&](const DetectionProgress& p) { frames_read = p.frames_read; });
+  EXPECT_EQ(result.detected.views.size(), 12u);
+  EXPECT_LT(frames_read, static_cast<int>(images.size()));
+  EXPECT_LE(frames_read, 14) << "at most the two boards the detector may miss besides";
+
+  options.max_views = -1;
+  test::MatFrameSource again(images);
+  EXPECT_THROW(calibrate_images(again, Checkerboard({9, 6}, 0.03), options, {}), InvalidArgument);
+}
+
 // The calibration holds on views it was not fitted to: their error is close to the fit's.
 TEST(CalibrateImages, CheckOnHeldOutViewsGivesTheFitsError) {
   std::vector<cv::Mat> fit_images(rendered_views().begin(), rendered_views().begin() + 20);

@@ -36,8 +36,10 @@ CalibrationCheck check_calibration(const Camera& camera, const Checkerboard& boa
 CalibrationCheck check_calibration_images(FrameSource& source, const Camera& camera,
                                           const Checkerboard& board,
                                           const CheckerboardDetectorOptions& detector_options,
-                                          const DetectionProgressCallback& progress) {
-  DetectedViews detected = detect_views(source, board, detector_options, progress, &camera);
+                                          const DetectionProgressCallback& progress,
+                                          int max_views) {
+  DetectedViews detected =
+      detect_views(source, board, detector_options, progress, &camera, max_views);
   CalibrationCheck check = check_calibration(camera, board, detected.views);
   check.frames_without_board = std::move(detected.frames_without_board);
   check.unreadable_frames = std::move(detected.unreadable_frames);

@@ -38,10 +38,11 @@ CalibrationCheck check_calibration(const Camera& camera, const Checkerboard& boa
 
 // Detects the board in every frame and checks `camera` on the views found. Throws
 // InvalidArgument at the first frame whose size is not the camera's (a calibration holds for one
-// size), before detecting it, and what detect_views() throws.
+// size), before detecting it, and what detect_views() throws. `max_views` as for detect_views().
 CalibrationCheck check_calibration_images(FrameSource& source, const Camera& camera,
                                           const Checkerboard& board,
                                           const CheckerboardDetectorOptions& detector_options,
-                                          const DetectionProgressCallback& progress);
+                                          const DetectionProgressCallback& progress,
+                                          int max_views = 0);
 
 }  // namespace waymark

@@ -12,8 +12,12 @@ namespace waymark {
 
 DetectedViews detect_views(FrameSource& source, const Checkerboard& board,
                            const CheckerboardDetectorOptions& detector_options,
-                           const DetectionProgressCallback& progress,
-                           const Camera* camera_for_size) {
+                           const DetectionProgressCallback& progress, const Camera* camera_for_size,
+                           int max_views) {
+  if (max_views < 0) {
+    throw InvalidArgument("max_views must be >= 0 (0: every frame), got " +
+                          std::to_string(max_views));
+  }
   const CheckerboardDetector detector(board.grid(), detector_options);
   DetectedViews out;
   std::string first_source;
@@ -55,6 +59,7 @@ DetectedViews detect_views(FrameSource& source, const Checkerboard& board,
       out.frames_without_board.push_back(frame->source);
     }
     if (progress) progress(status);
+    if (max_views > 0 && status.views_found >= max_views) break;
   }
   if (status.frames_read == static_cast<int>(out.unreadable_frames.size())) {
     if (!out.unreadable_frames.empty()) {

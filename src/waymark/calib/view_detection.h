@@ -37,10 +37,12 @@ struct DetectedViews {
 // and listed in unreadable_frames; other read errors of the source propagate (IoError).
 // `progress` may be empty. With `camera_for_size`, every frame must have that camera's image
 // size: InvalidArgument (naming the frame) as soon as one does not, before it is detected.
+// `max_views` > 0 stops reading once that many views with a complete board are found: a camera's
+// frames never end. 0 reads every frame.
 DetectedViews detect_views(FrameSource& source, const Checkerboard& board,
                            const CheckerboardDetectorOptions& detector_options,
                            const DetectionProgressCallback& progress,
-                           const Camera* camera_for_size = nullptr);
+                           const Camera* camera_for_size = nullptr, int max_views = 0);
 
 // The report's lines for frames that could not be read, one message each; nothing for none.
 void write_unreadable_frames(std::ostream& out, const std::vector<std::string>& messages);
