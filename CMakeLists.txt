@@ -5,12 +5,18 @@ option(WAYMARK_WERROR "Treat compiler warnings as errors" OFF)
 option(WAYMARK_SANITIZE "Build with address and undefined-behaviour sanitizers" OFF)
 option(WAYMARK_BUILD_TESTS "Build the unit tests" ON)
 option(WAYMARK_BUILD_BENCH "Build the benchmarks (needs the peer libraries)" ON)
+option(WAYMARK_FUZZ "Build the libFuzzer targets in fuzz/ (needs clang; instruments every target)" OFF)
 
 set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
 set(CMAKE_CXX_EXTENSIONS OFF)
 if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+# libFuzzer and its -fsanitize=fuzzer flags exist only in clang.
+if(WAYMARK_FUZZ AND NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+  message(FATAL_ERROR "WAYMARK_FUZZ needs clang: configure with -DCMAKE_CXX_COMPILER=clang++")
 endif()
 
 list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
@@ -32,6 +38,9 @@ add_subdirectory(src/waymark)
 add_subdirectory(apps/waymark)
 if(WAYMARK_BUILD_BENCH)
   add_subdirectory(bench)
+endif()
+if(WAYMARK_FUZZ)
+  add_subdirectory(fuzz)
 endif()
 
 include(CMakePackageConfigHelpers)

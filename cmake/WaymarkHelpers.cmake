@@ -5,13 +5,22 @@ function(waymark_set_compile_options target)
   if(WAYMARK_WERROR)
     target_compile_options(${target} PRIVATE -Werror)
   endif()
-  if(WAYMARK_SANITIZE)
+  # A fuzz build runs every target under the same sanitizers, so a fuzzer's finding is reported
+  # where the bad access happens, not where it later leads.
+  if(WAYMARK_SANITIZE OR WAYMARK_FUZZ)
+    target_compile_options(${target} PRIVATE -fsanitize=address,undefined -fno-omit-frame-pointer
+                                             -fno-sanitize-recover=undefined)
+    target_link_options(${target} PRIVATE -fsanitize=address,undefined)
     # GCC 12 reports false -Wmaybe-uninitialized inside the standard library (std::regex,
     # std::function) when optimising instrumented code, so that one warning is off here only.
-    target_compile_options(${target} PRIVATE -fsanitize=address,undefined -fno-omit-frame-pointer
-                                             -fno-sanitize-recover=undefined
-                                             -Wno-maybe-uninitialized)
-    target_link_options(${target} PRIVATE -fsanitize=address,undefined)
+    if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+      target_compile_options(${target} PRIVATE -Wno-maybe-uninitialized)
+    endif()
+  endif()
+  # Coverage feedback for libFuzzer in the libraries; only the fuzz targets link libFuzzer's
+  # main (waymark_add_fuzzer), so the tools and tests of a fuzz build still run as usual.
+  if(WAYMARK_FUZZ)
+    target_compile_options(${target} PRIVATE -fsanitize=fuzzer-no-link)
   endif()
 endfunction()
 
@@ -54,4 +63,16 @@ function(waymark_add_test module file)
   if(ARG_EXHAUSTIVE)
     set_tests_properties(${module}/${stem} PROPERTIES LABELS exhaustive)
   endif()
+endfunction()
+
+# waymark_add_fuzzer(NAME DEPENDS ...): the libFuzzer target NAME_fuzz from NAME_fuzz.cc, linked
+# with libFuzzer's main and the waymark modules in DEPENDS. fuzz/README.md says how to run it.
+function(waymark_add_fuzzer name)
+  cmake_parse_arguments(ARG "" "" "DEPENDS" ${ARGN})
+  set(target ${name}_fuzz)
+  add_executable(${target} ${target}.cc)
+  target_link_libraries(${target} PRIVATE ${ARG_DEPENDS})
+  waymark_set_compile_options(${target})
+  target_compile_options(${target} PRIVATE -fsanitize=fuzzer)
+  target_link_options(${target} PRIVATE -fsanitize=fuzzer)
 endfunction()

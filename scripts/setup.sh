@@ -5,6 +5,8 @@ set -euo pipefail
 
 packages=(
   build-essential cmake pkg-config clang-format
+  clang                    # the fuzz targets (fuzz/README.md) are built with clang ...
+  libclang-rt-14-dev       # ... and link its libFuzzer and sanitizer runtimes (libclang_rt.fuzzer)
   libopencv-dev            # core, imgproc, imgcodecs, videoio, calib3d
   libeigen3-dev
   libcli11-dev

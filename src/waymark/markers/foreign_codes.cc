@@ -135,7 +135,7 @@ void settle_either_cells(const MarkerFamily& family, ReferenceColours& colours) 
 }
 
 ForeignCodes::ForeignCodes(const MarkerFamily& family, int planned_distance)
-    : family_(&family), own_references_(printed_reference_colours(family)) {
+    : own_references_(printed_reference_colours(family)) {
   // The family's own prints, to leave out the foreign ones equal to them.
   const internal::HammingIndex own(internal::turned_codes(family), family.bit_count(), 0);
   struct Print {

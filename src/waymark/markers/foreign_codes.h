@@ -92,7 +92,6 @@ class ForeignCodes {
   // but for the reference cells where every foreign print shows the same colour.
   std::uint64_t extended_code(std::uint64_t code, const ReferenceColours& references) const;
 
-  const MarkerFamily* family_;
   ReferenceColours own_references_;
   // The reference cells on which the foreign prints differ among themselves (a reversed-border
   // family's fixed corners where others have data), as indices and as a mask, and the one colour

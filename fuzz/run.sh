@@ -1,0 +1,39 @@
+#!/usr/bin/env bash
+# Runs every fuzz target for SECONDS each (default 60), one after another, from a copy of its
+# seeds in fuzz/corpus, so the repository's corpus is never written. Exits non-zero when any
+# target finds a crash, a hang (an input over 10 s) or memory over 2 GiB, after printing the
+# input. Usage: fuzz/run.sh BUILD_DIR [SECONDS]   (BUILD_DIR configured with -DWAYMARK_FUZZ=ON)
+set -euo pipefail
+cd "$(dirname "$0")/.."
+build=${1:?usage: fuzz/run.sh BUILD_DIR [SECONDS]}
+seconds=${2:-60}
+
+work=$(mktemp -d)
+trap 'rm -rf "$work"' EXIT
+failed=()
+for corpus in fuzz/corpus/*/; do
+  target=$(basename "$corpus")
+  mkdir -p "$work/$target/corpus" "$work/$target/findings"
+  cp -r "$corpus". "$work/$target/corpus/"
+  echo "-- ${target}_fuzz: ${seconds} s from $(ls "$corpus" | wc -l) seeds"
+  # -close_fd_mask=1 keeps the targets' own stdout quiet; libFuzzer and the sanitizers report on
+  # stderr. The detectors and decoders run in milliseconds on these sizes, so 10 s is a hang.
+  if ! "$build/fuzz/${target}_fuzz" "$work/$target/corpus" -max_total_time="$seconds" \
+    -timeout=10 -rss_limit_mb=2048 -print_final_stats=1 -close_fd_mask=1 \
+    -artifact_prefix="$work/$target/findings/" 2>"$work/$target/log"; then
+    failed+=("$target")
+    tail -n 60 "$work/$target/log"
+    for finding in "$work/$target/findings"/*; do
+      echo "input $(basename "$finding") (base64):"
+      base64 "$finding" | head -c 20000
+      echo
+    done
+  fi
+  grep -E '^(#[0-9]+.*DONE|stat::(number_of_executed_units|average_exec_per_sec|peak_rss_mb))' \
+    "$work/$target/log" || true
+done
+if [ ${#failed[@]} -gt 0 ]; then
+  echo "fuzz targets that failed: ${failed[*]}"
+  exit 1
+fi
+echo "fuzz targets: all $(ls -d fuzz/corpus/*/ | wc -l) ran ${seconds} s without a finding"

@@ -1,0 +1,60 @@
+// Target specs, the text after --target and a scene file's `spec:` (boards/target_spec.h,
+// markers/marker_spec.h): the input is the spec text. Each parser must return a target or throw
+// waymark::Error. A marker spec that parses must parse again from its describe() to the same
+// marker, since records and messages quote that text for the user to paste back. Every spec is
+// also printed (sim/target_print_from_spec.h), as `waymark render` does.
+
+#include <cmath>
+#include <cstddef>
+#include <cstdint>
+#include <string_view>
+
+#include <waymark/boards/target_spec.h>
+#include <waymark/core/error.h>
+#include <waymark/markers/marker_spec.h>
+#include <waymark/sim/target_print_from_spec.h>
+
+#include "fuzz_check.h"
+
+namespace {
+
+void parse_checkerboard(std::string_view text) {
+  try {
+    const waymark::Checkerboard board = waymark::parse_checkerboard_spec(text);
+    waymark::fuzz::check(board.square_m() > 0 && std::isfinite(board.square_m()),
+                         "a checkerboard's square is a positive length");
+  } catch (const waymark::Error&) {
+  }
+}
+
+void parse_marker(std::string_view text) {
+  waymark::MarkerSpec spec;
+  try {
+    spec = waymark::parse_marker_spec(text);
+  } catch (const waymark::Error&) {
+    return;
+  }
+  waymark::fuzz::check(spec.side_m > 0 && std::isfinite(spec.side_m),
+                       "a marker's side is a positive length");
+  const waymark::MarkerSpec again = waymark::parse_marker_spec(spec.describe());
+  waymark::fuzz::check(
+      again.family == spec.family && again.id == spec.id && again.side_form == spec.side_form,
+      "describe() parses back to the same marker");
+}
+
+void print_target(std::string_view text) {
+  try {
+    waymark::target_print_from_spec(text);
+  } catch (const waymark::Error&) {
+  }
+}
+
+}  // namespace
+
+extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
+  const std::string_view text(reinterpret_cast<const char*>(data), size);
+  parse_checkerboard(text);
+  parse_marker(text);
+  print_target(text);
+  return 0;
+}
