@@ -1,7 +1,11 @@
 // OpenCV FileStorage camera files, read and written with cv::FileStorage itself so that files
 // from OpenCV's tools load unchanged and our files load in OpenCV's tools.
 
+#include <exception>
+#include <fstream>
+#include <iterator>
 #include <string>
+#include <string_view>
 
 #include <opencv2/core.hpp>
 
@@ -13,6 +17,18 @@
 namespace waymark {
 namespace internal {
 namespace {
+
+// OpenCV 4.6's XML reader dereferences a null pointer when the file ends inside a tag (a file
+// cut off after `<?xml version=`), a crash no exception handler can catch. Every XML file OpenCV
+// writes ends with its closing tag, so a file without it is refused before OpenCV reads it.
+bool is_cut_off_xml(const std::filesystem::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const std::size_t first = text.find_first_not_of(" \t\r\n");
+  if (first == std::string::npos || text[first] != '<') return false;
+  const std::size_t last = text.find_last_not_of(" \t\r\n");
+  return !std::string_view(text).substr(0, last + 1).ends_with("</opencv_storage>");
+}
 
 cv::FileNode required_node(const cv::FileStorage& storage, const std::filesystem::path& path,
                            const std::string& key, const std::string& expected) {
@@ -34,14 +50,28 @@ int read_size(const cv::FileStorage& storage, const std::filesystem::path& path,
   return static_cast<int>(node);
 }
 
+// OpenCV allocates a matrix's rows x cols before it reads the data, so a typo in either would
+// ask for gigabytes. No matrix of a camera file has a side over 14 (the longest distortion vector).
+bool declares_small_matrix(const cv::FileNode& node) {
+  constexpr int kMaxSide = 14;
+  if (!node.isMap()) return false;
+  const cv::FileNode rows = node["rows"];
+  const cv::FileNode cols = node["cols"];
+  return rows.isInt() && cols.isInt() && static_cast<int>(rows) >= 1 &&
+         static_cast<int>(rows) <= kMaxSide && static_cast<int>(cols) >= 1 &&
+         static_cast<int>(cols) <= kMaxSide;
+}
+
 cv::Mat read_matrix(const cv::FileStorage& storage, const std::filesystem::path& path,
                     const std::string& key, const std::string& expected) {
   const cv::FileNode node = required_node(storage, path, key, expected);
   cv::Mat matrix;
-  try {
-    node >> matrix;
-  } catch (const cv::Exception&) {
-    matrix.release();
+  if (declares_small_matrix(node)) {
+    try {
+      node >> matrix;
+    } catch (const cv::Exception&) {
+      matrix.release();
+    }
   }
   if (matrix.empty() || matrix.channels() != 1) {
     throw FormatError(camera_file_prefix(path) + "key '" + key +
@@ -68,6 +98,11 @@ int file_storage_format_for(const std::filesystem::path& path) {
 }  // namespace
 
 Camera load_camera_opencv(const std::filesystem::path& path) {
+  if (is_cut_off_xml(path)) {
+    throw FormatError(camera_file_prefix(path) +
+                      "is OpenCV XML without its closing </opencv_storage> tag; the file is cut "
+                      "off or not written by OpenCV");
+  }
   cv::FileStorage storage;
   try {
     storage.open(path.string(), cv::FileStorage::READ);
@@ -77,9 +112,21 @@ Camera load_camera_opencv(const std::filesystem::path& path) {
         e.code == cv::Error::StsParseError && !e.func.empty() ? e.func : e.err;
     throw FormatError(camera_file_prefix(path) +
                       "is not a valid OpenCV FileStorage file: " + detail);
+  } catch (const std::exception&) {
+    // OpenCV's YAML parser also fails outside its own errors, e.g. std::length_error on an
+    // empty key after a nested one; what() then says nothing to a user.
+    throw FormatError(camera_file_prefix(path) +
+                      "is not a valid OpenCV FileStorage file (OpenCV's parser failed on it)");
   }
   if (!storage.isOpened()) {
     throw FormatError(camera_file_prefix(path) + "OpenCV FileStorage cannot parse it");
+  }
+  // Looking a key up in a top-level list makes OpenCV throw an assertion; an empty file (no
+  // top-level node) gets the missing-key message below.
+  if (!storage.root().isMap() && !storage.root().isNone()) {
+    throw FormatError(camera_file_prefix(path) +
+                      "its top level is not a map of keys (image_width, image_height, "
+                      "camera_matrix, distortion_coefficients)");
   }
   const int width = read_size(storage, path, "image_width");
   const int height = read_size(storage, path, "image_height");

@@ -331,6 +331,54 @@ TEST(LoadCamera, OpenCvMissingKeyAndWrongShapeAreFormatErrors) {
   EXPECT_NE(message.find(path.string()), std::string::npos) << message;
 }
 
+// Found by fuzz/camera_file_fuzz (its corpus keeps the input): OpenCV's XML reader crashed on
+// a file that ends inside a tag.
+TEST(LoadCamera, OpenCvXmlCutOffInsideATagIsFormatError) {
+  TempFolder folder;
+  const auto path = folder / "cam.xml";
+  write_text(path, "<?xml version=\n");
+  std::string message = format_error_of([&] { load_camera(path); });
+  EXPECT_NE(message.find("</opencv_storage>"), std::string::npos) << message;
+  write_text(path, "<?xml version=\"1.0\"?>\n<opencv_storage>\n<image_width a=\n");
+  message = format_error_of([&] { load_camera(path); });
+  EXPECT_NE(message.find("</opencv_storage>"), std::string::npos) << message;
+}
+
+// Found by fuzz/camera_file_fuzz (its corpus keeps the input): OpenCV's YAML parser threw
+// std::length_error, which escaped.
+TEST(LoadCamera, OpenCvParserFailureOutsideOpenCvErrorsIsFormatError) {
+  TempFolder folder;
+  const auto path = folder / "cam.yml";
+  write_text(path, "%YAML:1.0\n---\nimage_width:\n   rows: 3\n   : 5\n");
+  const std::string message = format_error_of([&] { load_camera(path); });
+  EXPECT_NE(message.find("not a valid OpenCV FileStorage file"), std::string::npos) << message;
+}
+
+// Found by fuzz/camera_file_fuzz (its corpus keeps the input): OpenCV allocated the declared
+// shape, 80 GB here, before finding too few numbers.
+TEST(LoadCamera, OpenCvHugeMatrixShapeIsFormatError) {
+  TempFolder folder;
+  const auto path = folder / "cam.yml";
+  write_text(path,
+             "%YAML:1.0\n---\nimage_width: 640\nimage_height: 480\n"
+             "camera_matrix: !!opencv-matrix\n   rows: 3\n   cols: 3\n   dt: d\n"
+             "   data: [ 500., 0., 320., 0., 500., 240., 0., 0., 1. ]\n"
+             "distortion_coefficients: !!opencv-matrix\n   rows: 5\n   cols: 2000000000\n"
+             "   dt: d\n   data: [ -0.2, 0.05, 0., 0., 0. ]\n");
+  const std::string message = format_error_of([&] { load_camera(path); });
+  EXPECT_NE(message.find("distortion_coefficients"), std::string::npos) << message;
+}
+
+// Found by fuzz/camera_file_fuzz (its corpus keeps the input): OpenCV's own assertion escaped.
+TEST(LoadCamera, OpenCvTopLevelListIsFormatError) {
+  TempFolder folder;
+  const auto path = folder / "cam.yml";
+  write_text(path, "%YAML:1.0\n- 640\n- 480\n");
+  const std::string message = format_error_of([&] { load_camera(path); });
+  EXPECT_NE(message.find("top level is not a map"), std::string::npos) << message;
+  EXPECT_NE(message.find(path.string()), std::string::npos) << message;
+}
+
 TEST(LoadCamera, OpenCvYamlWithoutHeaderIsExplained) {
   TempFolder folder;
   const auto path = folder / "cam.yml";
