@@ -33,15 +33,21 @@ waymark::MarkerDetectorOptions options_from(waymark::fuzz::FuzzInput& input) {
 }
 
 // Building a detector costs up to tens of ms (its code lookups), far more than a detection on
-// a small image, so each combination of family and options is built once.
+// a small image, so each combination of family and options is built once. The lookups of a
+// reversed-border family take up to 10 MiB, so the cache is emptied when it holds kMaxDetectors,
+// which keeps a long run within the fuzzer's memory limit.
 const waymark::MarkerDetector& detector_for(const waymark::MarkerDetectorOptions& options) {
+  constexpr std::size_t kMaxDetectors = 64;
   static std::map<std::string, waymark::MarkerDetector> detectors;
   const std::string key =
       options.families.front() + "/" + std::to_string(options.decimation) +
       std::to_string(options.refine_corners) + std::to_string(options.refine_from_pattern) +
       std::to_string(options.adapt_to_noise) + std::to_string(options.cut_blob_necks);
   auto found = detectors.find(key);
-  if (found == detectors.end()) found = detectors.emplace(key, options).first;
+  if (found == detectors.end()) {
+    if (detectors.size() == kMaxDetectors) detectors.clear();
+    found = detectors.emplace(key, options).first;
+  }
   return found->second;
 }
 

@@ -264,8 +264,9 @@ MarkerDetector::MarkerDetector(MarkerDetector&&) noexcept = default;
 MarkerDetector& MarkerDetector::operator=(MarkerDetector&&) noexcept = default;
 
 std::vector<MarkerDetection> MarkerDetector::detect(const GrayImageView& image) const {
-  if (image.empty()) return {};
   const MarkerDetectorOptions& opts = impl_->options;
+  // An image thinner than the decimation would shrink to nothing, and holds no marker anyway.
+  if (image.empty() || image.width < opts.decimation || image.height < opts.decimation) return {};
   // A header over the caller's pixels; nothing writes to it.
   const cv::Mat gray(image.height, image.width, CV_8UC1, const_cast<std::uint8_t*>(image.data),
                      static_cast<std::size_t>(image.stride_bytes));

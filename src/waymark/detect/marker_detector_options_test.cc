@@ -93,5 +93,17 @@ TEST(MarkerDetector, EmptyAndFlatImagesGiveNothing) {
   EXPECT_TRUE(detector.detect(view_of(tiny)).empty());
 }
 
+// Found by fuzz/marker_detector_fuzz (its corpus keeps the input): shrinking a 210x1 image by 2
+// made OpenCV's resize throw on the empty size.
+TEST(MarkerDetector, ImageThinnerThanTheDecimationGivesNothing) {
+  MarkerDetectorOptions options;
+  options.decimation = 2;
+  const MarkerDetector detector(options);
+  const cv::Mat row(1, 210, CV_8UC1, cv::Scalar(0));
+  EXPECT_TRUE(detector.detect(view_of(row)).empty());
+  const cv::Mat column(210, 1, CV_8UC1, cv::Scalar(0));
+  EXPECT_TRUE(detector.detect(view_of(column)).empty());
+}
+
 }  // namespace
 }  // namespace waymark
