@@ -16,13 +16,16 @@ for corpus in fuzz/corpus/*/; do
   mkdir -p "$work/$target/corpus" "$work/$target/findings"
   cp -r "$corpus". "$work/$target/corpus/"
   echo "-- ${target}_fuzz: ${seconds} s from $(ls "$corpus" | wc -l) seeds"
-  # -close_fd_mask=1 keeps the targets' own stdout quiet; libFuzzer and the sanitizers report on
-  # stderr. The detectors and decoders run in milliseconds on these sizes, so 10 s is a hang.
-  if ! "$build/fuzz/${target}_fuzz" "$work/$target/corpus" -max_total_time="$seconds" \
+  # -close_fd_mask=1 keeps the targets' own stdout quiet. The sanitizers report to a file, since
+  # the image decoders run with standard error captured (io/internal/decoder_messages.h). The
+  # detectors and decoders run in milliseconds on these sizes, so 10 s is a hang.
+  if ! ASAN_OPTIONS="log_path=$work/$target/sanitizer" UBSAN_OPTIONS="log_path=$work/$target/sanitizer" \
+    "$build/fuzz/${target}_fuzz" "$work/$target/corpus" -max_total_time="$seconds" \
     -timeout=10 -rss_limit_mb=2048 -print_final_stats=1 -close_fd_mask=1 \
     -artifact_prefix="$work/$target/findings/" 2>"$work/$target/log"; then
     failed+=("$target")
     tail -n 60 "$work/$target/log"
+    cat "$work/$target"/sanitizer* 2>/dev/null | head -n 80 || true
     for finding in "$work/$target/findings"/*; do
       echo "input $(basename "$finding") (base64):"
       base64 "$finding" | head -c 20000

@@ -2,6 +2,7 @@
 
 #include <chrono>
 #include <cmath>
+#include <fstream>
 #include <new>
 #include <string>
 #include <string_view>
@@ -39,6 +40,17 @@ bool reports_damage(const std::string& messages) {
   return false;
 }
 
+// OpenCV hands a file with DICOM's mark ("DICM" after a 128-byte preamble) to GDCM whatever
+// its name, and Debian's GDCM aborts the process on a malformed one with a failed assert(), which
+// no handler can catch. waymark reads none of DICOM's medical images, so such a file is refused
+// before OpenCV sees it.
+bool carries_dicom_mark(const std::filesystem::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  char head[132] = {};
+  in.read(head, sizeof head);
+  return in.gcount() == sizeof head && std::string_view(head + 128, 4) == "DICM";
+}
+
 class ImageSegment : public Segment {
  public:
   ImageSegment(std::vector<std::filesystem::path> images, double images_fps)
@@ -54,6 +66,14 @@ class ImageSegment : public Segment {
     if (position_ >= images_.size()) return std::nullopt;
     const std::filesystem::path& path = images_[position_];
     Frame frame;
+    frame.source = path.string();
+    frame.time_s = static_cast<double>(position_) / images_fps_;
+    ++position_;
+    if (carries_dicom_mark(path)) {
+      frame.error = "image '" + path.string() +
+                    "' is a DICOM file, which waymark does not read; convert it to PNG first";
+      return frame;
+    }
     bool out_of_memory = false;
     const std::string messages = decoder_messages_of([&] {
       try {
@@ -83,9 +103,6 @@ class ImageSegment : public Segment {
                     " px, more than waymark reads (100 megapixels); shrink it first";
       frame.image.release();
     }
-    frame.source = path.string();
-    frame.time_s = static_cast<double>(position_) / images_fps_;
-    ++position_;
     return frame;
   }
 

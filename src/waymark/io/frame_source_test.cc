@@ -117,6 +117,21 @@ TEST(FrameSource, TruncatedJpegIsDamagedNotAPicture) {
   EXPECT_EQ(frames[1].gray.size(), cv::Size(640, 480));
 }
 
+// Found by fuzz/image_file_fuzz (its corpus keeps the input): OpenCV gave this file, DICOM's
+// mark after its preamble and nothing more, to GDCM, whose failed assert() ended the process.
+TEST(FrameSource, DicomFileIsAFrameWithAnErrorNotACrash) {
+  TempFolder folder;
+  std::ofstream(folder / "scan.png", std::ios::binary) << std::string(128, '\0') << "DICM";
+  write_gray_png(folder / "z.png", 30);
+  const std::vector<Frame> frames = read_all(*open_frame_source({folder.path().string()}));
+  ASSERT_EQ(frames.size(), 2u);
+  EXPECT_NE(frames[0].error.find("DICOM"), std::string::npos) << frames[0].error;
+  EXPECT_TRUE(frames[0].gray.empty());
+  EXPECT_EQ(frames[0].source, (folder / "scan.png").string());
+  EXPECT_TRUE(frames[1].error.empty()) << frames[1].error;
+  EXPECT_EQ(frames[1].index, 1);
+}
+
 TEST(FrameSource, EveryTakesEveryNthFrameAndKeepsIndices) {
   TempFolder folder;
   for (int i = 0; i < 5; ++i) write_gray_png(folder / (std::to_string(i) + ".png"), i);
