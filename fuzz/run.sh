@@ -15,12 +15,15 @@ for corpus in fuzz/corpus/*/; do
   target=$(basename "$corpus")
   mkdir -p "$work/$target/corpus" "$work/$target/findings"
   cp -r "$corpus". "$work/$target/corpus/"
+  dict=()
+  if [ -f "fuzz/$target.dict" ]; then dict=(-dict="fuzz/$target.dict"); fi
   echo "-- ${target}_fuzz: ${seconds} s from $(ls "$corpus" | wc -l) seeds"
   # -close_fd_mask=1 keeps the targets' own stdout quiet. The sanitizers report to a file, since
   # the image decoders run with standard error captured (io/internal/decoder_messages.h). The
   # detectors and decoders run in milliseconds on these sizes, so 10 s is a hang.
-  if ! ASAN_OPTIONS="log_path=$work/$target/sanitizer" UBSAN_OPTIONS="log_path=$work/$target/sanitizer" \
-    "$build/fuzz/${target}_fuzz" "$work/$target/corpus" -max_total_time="$seconds" \
+  report="log_path=$work/$target/sanitizer"
+  if ! ASAN_OPTIONS="$report" UBSAN_OPTIONS="print_stacktrace=1:$report" \
+    "$build/fuzz/${target}_fuzz" "$work/$target/corpus" "${dict[@]}" -max_total_time="$seconds" \
     -timeout=10 -rss_limit_mb=2048 -print_final_stats=1 -close_fd_mask=1 \
     -artifact_prefix="$work/$target/findings/" 2>"$work/$target/log"; then
     failed+=("$target")
