@@ -3,7 +3,8 @@
 // camera_info YAML (what ROS camera_calibration writes). Both store the pinhole matrix K, the
 // distortion coefficients in OpenCV's order and the image size the calibration was made at.
 //
-// OpenCV FileStorage, YAML (first line `%YAML:1.0`), XML or JSON, with the keys
+// OpenCV FileStorage, YAML (first line `%YAML:1.0`), XML (ending with `</opencv_storage>`, as
+// OpenCV writes it) or JSON, with the keys
 //   image_width, image_height           integers, pixels
 //   camera_matrix                       3x3 !!opencv-matrix [fx 0 cx; 0 fy cy; 0 0 1]
 //   distortion_coefficients             1xN or Nx1 !!opencv-matrix, N = 4, 5, 8, 12 or 14

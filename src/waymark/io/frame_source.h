@@ -55,7 +55,8 @@ struct FrameSourceOptions {
 
 // Opens the inputs, which play one after another:
 //   - an image file (.png .jpg .jpeg .bmp .tif .tiff .webp .pgm .ppm .pbm .pnm .pxm .jp2
-//     .exr .hdr .pic .sr .ras, case-insensitive), time_s = index / images_fps;
+//     .exr .hdr .pic .sr .ras, case-insensitive), time_s = index / images_fps; the decoder is
+//     chosen by the content, and a DICOM file, whatever its name, comes as a frame with `error`;
 //   - a folder: its image files (same extensions, not recursive) sorted by name, other files
 //     ignored; timed like image files;
 //   - any other file is opened as a video (cv::VideoCapture, with FFmpeg when OpenCV has it),
