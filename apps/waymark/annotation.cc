@@ -13,8 +13,6 @@
 namespace waymark::cli {
 namespace {
 
-constexpr std::string_view kCameraPrefix = "camera:";
-
 // The n-th frame of the sequence `stem`.
 std::string sequence_frame_name(const std::string& stem, long long n) {
   char number[24];
@@ -26,8 +24,8 @@ std::string sequence_frame_name(const std::string& stem, long long n) {
 
 std::string annotated_frame_name(const Frame& frame) {
   const std::string& source = frame.source;
-  if (source.rfind(kCameraPrefix, 0) == 0) {
-    return sequence_frame_name("camera" + source.substr(kCameraPrefix.size()), frame.index) +
+  if (names_camera(source)) {
+    return sequence_frame_name("camera" + source.substr(kCameraInputPrefix.size()), frame.index) +
            ".png";
   }
   // A frame of a sequence: "<path>#<frame number>" (frame_source.h).

@@ -4,6 +4,7 @@
 
 #include <iostream>
 
+#include <waymark/io/frame_source.h>
 #include <waymark/io/result_writer.h>
 
 namespace waymark::cli {
@@ -37,7 +38,7 @@ void add_views_option(CLI::App& cmd, int& views) {
 void require_views_for_cameras(const std::vector<std::string>& inputs, int views) {
   if (views > 0) return;
   for (const std::string& input : inputs) {
-    if (input.rfind("camera:", 0) == 0) {
+    if (names_camera(input)) {
       throw InvalidArgument(input +
                             " never ends: give --views N, the number of board views to "
                             "collect (e.g. --views 30 --every 15 for views half a second apart)");

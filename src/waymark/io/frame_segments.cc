@@ -188,7 +188,8 @@ class VideoSegment : public Segment {
 
 class CameraSegment : public Segment {
  public:
-  explicit CameraSegment(int device) : name_("camera:" + std::to_string(device)) {
+  explicit CameraSegment(int device)
+      : name_(std::string(kCameraInputPrefix) + std::to_string(device)) {
     try {
       capture_.open(device,
                     preferred_backend(cv::videoio_registry::getCameraBackends(), cv::CAP_V4L2));

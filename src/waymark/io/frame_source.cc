@@ -17,8 +17,6 @@
 namespace waymark {
 namespace {
 
-constexpr std::string_view kCameraPrefix = "camera:";
-
 // The still-image formats OpenCV's imgcodecs decodes.
 constexpr std::array<std::string_view, 18> kImageExtensions = {
     ".png", ".jpg", ".jpeg", ".bmp", ".tif", ".tiff", ".webp", ".pgm", ".ppm",
@@ -33,7 +31,7 @@ bool is_image_file(const std::filesystem::path& path) {
 }
 
 int parse_camera_device(const std::string& input) {
-  const std::string_view number = std::string_view(input).substr(kCameraPrefix.size());
+  const std::string_view number = std::string_view(input).substr(kCameraInputPrefix.size());
   int device = -1;
   const auto [end, error] = std::from_chars(number.data(), number.data() + number.size(), device);
   if (number.empty() || error != std::errc() || end != number.data() + number.size() ||
@@ -133,7 +131,7 @@ std::unique_ptr<FrameSource> open_frame_source(const std::vector<std::string>& i
     pending_images.clear();
   };
   for (const std::string& input : inputs) {
-    if (input.starts_with(kCameraPrefix)) {
+    if (names_camera(input)) {
       flush_images();
       segments.push_back(internal::open_camera_segment(parse_camera_device(input)));
       continue;

@@ -5,6 +5,7 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include <opencv2/core/mat.hpp>
@@ -74,5 +75,11 @@ struct FrameSourceOptions {
 // a malformed `camera:` name throws InvalidArgument, as do invalid options.
 std::unique_ptr<FrameSource> open_frame_source(const std::vector<std::string>& inputs,
                                                const FrameSourceOptions& options = {});
+
+// The prefix of a live camera's name, as an input (`camera:N`) and as its frames' `source`.
+inline constexpr std::string_view kCameraInputPrefix = "camera:";
+
+// Whether `input` names a live camera (camera:N, well formed or not): its frames never end.
+inline bool names_camera(std::string_view input) { return input.starts_with(kCameraInputPrefix); }
 
 }  // namespace waymark
