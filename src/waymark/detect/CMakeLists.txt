@@ -2,6 +2,7 @@ waymark_add_module(detect
   SOURCES marker_detector.cc
           internal/blob_necks.cc
           internal/blob_segmentation.cc
+          internal/blurred_cells.cc
           internal/cell_decoding.cc
           internal/cell_sampling.cc
           internal/contour_hull.cc
@@ -19,6 +20,7 @@ waymark_add_module(detect
 if(WAYMARK_BUILD_TESTS)
   waymark_add_test(detect internal/blob_necks_test.cc)
   waymark_add_test(detect internal/blob_segmentation_test.cc)
+  waymark_add_test(detect internal/blurred_cells_test.cc)
   waymark_add_test(detect internal/contour_hull_test.cc)
   waymark_add_test(detect internal/line_fit_test.cc)
   waymark_add_test(detect internal/median_of_five_test.cc)
@@ -28,6 +30,7 @@ if(WAYMARK_BUILD_TESTS)
   waymark_add_test(detect marker_detector_false_positive_test.cc DEPENDS opencv_imgcodecs)
   waymark_add_test(detect marker_detector_rendered_test.cc DEPENDS waymark_sim)
   waymark_add_test(detect marker_detector_objects_test.cc DEPENDS waymark_sim)
+  waymark_add_test(detect marker_detector_charuco_test.cc DEPENDS waymark_sim)
   waymark_add_test(detect marker_detector_rotation_test.cc DEPENDS waymark_sim)
   waymark_add_test(detect marker_detector_options_test.cc)
   waymark_add_test(detect marker_detector_noise_test.cc DEPENDS waymark_sim)

@@ -39,6 +39,15 @@ constexpr double kPatternFitMaxShiftCells = 0.6;
 // under half a cell), and reported only once the pattern fit has placed its grid.
 constexpr double kTinyBorderCellPx = 2.0;
 
+// Cells smaller than this (px) are read again through a fitted blur when the threshold reads no
+// code (cell_decoding.h). A soft focus of sigma 1..1.4 px, as in phone photos of printed ChArUco
+// boards (cells of about 3 px), leaves isolated cells too faint for one threshold; on cells of
+// 5 px and more the same blur leaves the cells' centres clear.
+constexpr double kBlurReadMaxCellPx = 5;
+// How well the whole pattern must explain the pixels (rms, fraction of the contrast) to confirm a
+// reading through blur (pattern_refinement.h).
+constexpr double kBlurReadConfirmingRmsFraction = 0.1;
+
 // Families that are sampled alike: same grid, same border square, same polarity.
 struct Layout {
   int cells = 0;
@@ -182,9 +191,8 @@ struct MarkerDetector::Impl {
 std::optional<Found> MarkerDetector::Impl::read_quad(const cv::Mat& gray,
                                                      const internal::QuadCandidate& quad,
                                                      double noise_grey) const {
-  const internal::DecodeLimits limits{options.max_border_error_fraction,
-                                      0.5 * options.min_contrast_grey,
-                                      options.max_bit_errors < 0 ? kMaxRandomMatchFraction : 1.0};
+  internal::DecodeLimits limits{options.max_border_error_fraction, 0.5 * options.min_contrast_grey,
+                                options.max_bit_errors < 0 ? kMaxRandomMatchFraction : 1.0};
   std::optional<Found> best;
   for (const Layout& layout : layouts) {
     if (layout.dark_inside != quad.dark_inside) continue;
@@ -215,6 +223,9 @@ std::optional<Found> MarkerDetector::Impl::read_quad(const cv::Mat& gray,
     const std::optional<internal::CellGreys> greys =
         internal::sample_cells(gray, *grid_to_image, layout.cells, layout.quiet_ring);
     if (!greys) continue;
+    // A reading through blur is kept only once the pattern fit confirms it (below).
+    limits.read_through_blur = options.refine_corners && options.refine_from_pattern &&
+                               mean_side(corners) / layout.border_side < kBlurReadMaxCellPx;
     for (std::size_t index : layout.decoders) {
       const std::optional<internal::DecodedCells> decoded = decoders[index].decode(*greys, limits);
       if (!decoded || (quad.gap_bridged && decoded->match.hamming > 0)) continue;
@@ -227,16 +238,23 @@ std::optional<Found> MarkerDetector::Impl::read_quad(const cv::Mat& gray,
       }
       Homography fitted = *grid_to_image;
       bool pattern_fitted = false;
+      bool pattern_confirmed = false;
       if (options.refine_corners && options.refine_from_pattern &&
           mean_side(corners) * layout.cells / layout.border_side < kPatternFitMaxSidePx) {
+        const double cell_px = mean_side(corners) / layout.border_side;
         const std::optional<internal::PatternFit> fit = internal::refine_pattern(
-            gray, *grid_to_image, family, sampled_code, kPatternFitMaxShiftCells, noise_grey);
-        if (fit) {
+            gray, *grid_to_image, family, sampled_code, kPatternFitMaxShiftCells, noise_grey,
+            decoded->blur_sigma_cells * cell_px,
+            decoded->through_blur ? kBlurReadConfirmingRmsFraction : 0.0);
+        pattern_confirmed = fit.has_value();
+        if (fit && fit->explains_to_noise) {
           fitted = fit->grid_to_image;
           pattern_fitted = true;
         }
       }
-      if (unrefined && !pattern_fitted) continue;
+      if ((unrefined && !pattern_fitted) || (decoded->through_blur && !pattern_confirmed)) {
+        continue;
+      }
       const Quad printed = fitted.map_square(layout.cells);
       // The search finds quads down to the smallest border square of any configured family, so a
       // pattern inside a larger marker can read as a smaller family's marker below the size

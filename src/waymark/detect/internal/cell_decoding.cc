@@ -1,5 +1,7 @@
 #include <waymark/detect/internal/cell_decoding.h>
 
+#include <waymark/detect/internal/blurred_cells.h>
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -81,11 +83,15 @@ std::optional<DecodedCells> FamilyDecoder::decode(const CellGreys& greys,
   const MarkerFamily& fam = family();
   const std::optional<FittedLevels> planes = fit_reference_levels(greys, nullptr);
   if (!planes) return std::nullopt;
-  const std::optional<DecodedCells> decoded = read_cells(greys, *planes, limits);
+  bool near_an_id = false;
+  const std::optional<DecodedCells> decoded = read_cells(greys, *planes, limits, &near_an_id);
   // A shadow edge across the marker is a step in the light that planes only smear: cells near it
   // read with a poor margin and the levels are off there (the grid check needs them right). It
   // is looked for only once the planes read a code, which keeps its search off the clutter.
-  if (!decoded) return std::nullopt;
+  if (!decoded) {
+    return limits.read_through_blur && near_an_id ? read_blurred(greys, *planes, limits)
+                                                  : std::nullopt;
+  }
   std::vector<LevelSample> whites;
   for (const ReferenceCell& r : references()) {
     if (r.white)
@@ -104,7 +110,8 @@ std::optional<DecodedCells> FamilyDecoder::decode(const CellGreys& greys,
 
 std::optional<DecodedCells> FamilyDecoder::read_cells(const CellGreys& greys,
                                                       const FittedLevels& fitted,
-                                                      const DecodeLimits& limits) const {
+                                                      const DecodeLimits& limits,
+                                                      bool* near_an_id) const {
   const MarkerFamily& fam = family();
   const GreyLevels& levels = fitted.levels;
   if (fitted.disagreeing >
@@ -135,6 +142,48 @@ std::optional<DecodedCells> FamilyDecoder::read_cells(const CellGreys& greys,
   });
   const std::optional<CodeMatch> match = lookup_.find(code);
   if (!match) return std::nullopt;
+  if (!trusted(code, *match, uncertain, fitted.disagreeing, fitted.colours, limits)) {
+    if (near_an_id) *near_an_id = true;
+    return std::nullopt;
+  }
+  return DecodedCells{*match, margin, levels};
+}
+
+std::optional<DecodedCells> FamilyDecoder::read_blurred(const CellGreys& greys,
+                                                        const FittedLevels& fitted,
+                                                        const DecodeLimits& limits) const {
+  const MarkerFamily& fam = family();
+  const int cells = fam.grid_cells();
+  std::vector<bool> start(static_cast<std::size_t>(cells * cells));
+  for (int y = 0; y < cells; ++y) {
+    for (int x = 0; x < cells; ++x) {
+      start[static_cast<std::size_t>(y * cells + x)] =
+          greys.at(x, y) > fitted.levels.threshold(x + 0.5, y + 0.5);
+    }
+  }
+  const std::optional<BlurredCells> blurred = read_blurred_cells(greys, fam, start);
+  if (!blurred) return std::nullopt;
+  const double centre = 0.5 * cells;
+  if (blurred->levels.white_at(centre, centre) - blurred->levels.black_at(centre, centre) <
+      limits.min_contrast_grey) {
+    return std::nullopt;
+  }
+  const std::uint64_t code =
+      fam.read_code([&](const MarkerCell& cell) { return blurred->is_white(cell, cells); });
+  const std::optional<CodeMatch> match = lookup_.find(code);
+  // The reference cells that the threshold read wrong are explained by the blur, not erased.
+  if (!match ||
+      !trusted(code, *match, blurred->uncertain, 0, printed_reference_colours(fam), limits)) {
+    return std::nullopt;
+  }
+  return DecodedCells{*match, blurred->margin_grey, blurred->levels, true,
+                      blurred->blur_sigma_cells};
+}
+
+bool FamilyDecoder::trusted(std::uint64_t code, const CodeMatch& match, int uncertain,
+                            int disagreeing, const ReferenceColours& colours,
+                            const DecodeLimits& limits) const {
+  const MarkerFamily& fam = family();
   // Cells near the threshold are read as erasures: a code of minimum distance d tells its ids
   // apart with t errors and e erasures only while 2 t + e < d. Lettering, grids and other
   // marker-like clutter fall through here, as their "cells" straddle edges. A reading that
@@ -143,20 +192,17 @@ std::optional<DecodedCells> FamilyDecoder::read_cells(const CellGreys& greys,
   // apriltag_41h12 with a row of its outer data cells, read as apriltag_36h10 with 4 bits
   // corrected and 10 of 64 reference cells wrong), an occluded marker passes (opencv-doc's
   // chocclusion.jpg, aruco_6x6_250 id 10: 3 bits, 2 reference cells).
-  const int erased = uncertain + (match->hamming > 0 ? fitted.disagreeing : 0);
-  if (2 * match->hamming + erased >= std::max(1, fam.min_hamming())) return std::nullopt;
+  const int erased = uncertain + (match.hamming > 0 ? disagreeing : 0);
+  if (2 * match.hamming + erased >= std::max(1, fam.min_hamming())) return false;
   // On a small dense family even an unambiguous reading is one that clutter often gives. A
   // reading without corrections or uncertain cells is always taken: that rate is the family's own.
-  if ((match->hamming > 0 || uncertain > 0) &&
-      fam.random_match_fraction(match->hamming, uncertain) > limits.max_random_match_fraction) {
-    return std::nullopt;
+  if ((match.hamming > 0 || uncertain > 0) &&
+      fam.random_match_fraction(match.hamming, uncertain) > limits.max_random_match_fraction) {
+    return false;
   }
   // Another family's marker read in this family's cells: refused when its print explains the
   // cells at least as well as the id read does (a tie is no evidence for either).
-  if (foreign_.rival(code, fitted.colours, match->hamming + fitted.disagreeing)) {
-    return std::nullopt;
-  }
-  return DecodedCells{*match, margin, levels};
+  return !foreign_.rival(code, colours, match.hamming + disagreeing);
 }
 
 }  // namespace waymark::internal

@@ -25,12 +25,22 @@ struct DecodeLimits {
   // some id with as many (the uncertain cells as erasures) more often than this
   // (MarkerFamily::random_match_fraction).
   double max_random_match_fraction = 1;
+  // When the threshold between the reference levels reads cells near an id but cannot trust the
+  // reading, read them again through a fitted blur (blurred_cells.h). Worth it only on small
+  // cells, where blur spreads a cell into its neighbours; the caller decides from the cells' size
+  // in pixels.
+  bool read_through_blur = false;
 };
 
 struct DecodedCells {
   CodeMatch match;
   double margin = 0;  // smallest |data cell grey - threshold|
   GreyLevels levels;
+  // Read through a fitted blur (DecodeLimits::read_through_blur): a reading the caller should
+  // confirm at the pixels, as the blur model's freedom can make a pattern at another scale (a
+  // 5x5 ArUco marker sampled as a 4x4 one's grid) look like a blurred marker.
+  bool through_blur = false;
+  double blur_sigma_cells = 0;  // the blur it measured (BlurredCells), when through_blur
 };
 
 class FamilyDecoder {
@@ -67,9 +77,22 @@ class FamilyDecoder {
                                                    const LightStep* step) const;
 
   // The match read from the data cells against `fitted`'s threshold, or nullopt (too many
-  // reference cells of the wrong colour, too little contrast, no id close enough).
+  // reference cells of the wrong colour, too little contrast, no id close enough, a reading not
+  // trusted). `near_an_id`, when given, is set when the cells lie within the correction of an id
+  // but the reading was not trusted: what a blurred marker gives, and clutter seldom does.
   std::optional<DecodedCells> read_cells(const CellGreys& greys, const FittedLevels& fitted,
-                                         const DecodeLimits& limits) const;
+                                         const DecodeLimits& limits,
+                                         bool* near_an_id = nullptr) const;
+
+  // The match read through a fitted blur (blurred_cells.h), started from `fitted`'s threshold.
+  std::optional<DecodedCells> read_blurred(const CellGreys& greys, const FittedLevels& fitted,
+                                           const DecodeLimits& limits) const;
+
+  // Whether a reading of `code` as `match` with `uncertain` cells and `disagreeing` reference
+  // cells of the wrong colour (`colours`) tells its id apart: within the code's distance, not
+  // what clutter often gives, and not better explained by another family's print.
+  bool trusted(std::uint64_t code, const CodeMatch& match, int uncertain, int disagreeing,
+               const ReferenceColours& colours, const DecodeLimits& limits) const;
 
   CodeLookup lookup_;
   ForeignCodes foreign_;

@@ -666,7 +666,8 @@ std::optional<Pass> minimise(Fit& fit, int cells, const Eigen::Matrix3d& start_i
 
 std::optional<PatternFit> refine_pattern(const cv::Mat& gray, const Homography& grid_to_image,
                                          const MarkerFamily& family, std::uint64_t sampled_code,
-                                         double max_corner_shift_cells, double noise_grey) {
+                                         double max_corner_shift_cells, double noise_grey,
+                                         double start_sigma_px, double confirming_rms_fraction) {
   const int cells = family.grid_cells();
   const Pattern pattern(family, sampled_code);
   const Eigen::Matrix3d start_image_to_grid = grid_to_image.matrix().inverse();
@@ -677,10 +678,12 @@ std::optional<PatternFit> refine_pattern(const cv::Mat& gray, const Homography& 
       edge_pixels(gray, grid_to_image, start_image_to_grid, pattern, square);
   if (pixels.size() < kMinPixels) return std::nullopt;
 
-  const double start_sigma_px =
-      square.side_px < kBlurSearchFromSidePx
-          ? kStartSigmasPx[0]
-          : start_blur_sigma_px(pattern, cells, pixels, start_image_to_grid);
+  if (!(start_sigma_px > 0)) {
+    start_sigma_px = square.side_px < kBlurSearchFromSidePx
+                         ? kStartSigmasPx[0]
+                         : start_blur_sigma_px(pattern, cells, pixels, start_image_to_grid);
+  }
+  start_sigma_px = std::clamp(start_sigma_px, kMinSigmaPx, kMaxSigmaPx);
   Fit fit(pattern, cells, std::move(pixels));
   double rms_before = 0;
   const std::optional<Pass> fitted =
@@ -689,15 +692,17 @@ std::optional<PatternFit> refine_pattern(const cv::Mat& gray, const Homography& 
 
   const double contrast = std::abs(fitted->light(3));
   const double rms_after = std::sqrt(fitted->squared_sum / fit.size());
-  if (rms_after > kMaxRelativeRms * contrast ||
-      rms_after > kMaxNoiseRms * noise_grey + kModelRelativeRms * contrast) {
+  const bool explains_to_noise =
+      rms_after <= kMaxRelativeRms * contrast &&
+      rms_after <= kMaxNoiseRms * noise_grey + kModelRelativeRms * contrast;
+  if (!explains_to_noise && !(rms_after <= confirming_rms_fraction * contrast)) {
     return std::nullopt;
   }
   if (!(max_distance(fitted->corners, square.corners) <= max_corner_shift_cells * square.cell_px)) {
     return std::nullopt;
   }
   return PatternFit{Homography(fitted->image_to_grid.inverse()), fitted->sigma_px, rms_before,
-                    rms_after};
+                    rms_after, explains_to_noise};
 }
 
 }  // namespace waymark::internal

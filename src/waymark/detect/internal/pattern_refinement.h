@@ -25,6 +25,9 @@ struct PatternFit {
   // moves by less than 0.05 px).
   double rms_before_grey = 0;
   double rms_after_grey = 0;
+  // Whether the fit explains the pixels to the noise (below); only a fit that does is one to take
+  // corners from. The others are returned only when asked for, as evidence of the pattern.
+  bool explains_to_noise = true;
 };
 
 // Photometric least-squares fit of the marker's grid to `gray`. The model image is
@@ -45,8 +48,18 @@ struct PatternFit {
 // `noise_grey` (the image's noise sigma, grey levels) plus 2 % of the contrast (rms: beyond, the
 // model is wrong there, as under motion blur or a highlight), and moves no printed-square corner by
 // more than `max_corner_shift_cells` of a cell: the caller then keeps its start.
+// For a reading through blur (blurred_cells.h), which the pattern's presence must confirm:
+//  * `start_sigma_px` > 0 replaces the start's blur search with the blur the reading measured
+//    (from the round sigmas' smallest, the fit does not reach a blur of 1.2 px on a 20 px marker
+//    within its evaluations);
+//  * `confirming_rms_fraction` > 0 also returns a fit that explains the pixels to that fraction
+//    of the contrast but not to the noise, with explains_to_noise false: phone-style sharpening
+//    leaves blurred markers at 2 to 9 % of the contrast, while a pattern at another scale that a
+//    blurred reading took for a marker (a 4x4 ArUco marker read as a 5x5 one) stays above 11 %.
 std::optional<PatternFit> refine_pattern(const cv::Mat& gray, const Homography& grid_to_image,
                                          const MarkerFamily& family, std::uint64_t sampled_code,
-                                         double max_corner_shift_cells, double noise_grey);
+                                         double max_corner_shift_cells, double noise_grey,
+                                         double start_sigma_px = 0,
+                                         double confirming_rms_fraction = 0);
 
 }  // namespace waymark::internal
