@@ -39,10 +39,10 @@ constexpr double kPatternFitMaxShiftCells = 0.6;
 // under half a cell), and reported only once the pattern fit has placed its grid.
 constexpr double kTinyBorderCellPx = 2.0;
 
-// Cells smaller than this (px) are read again through a fitted blur when the threshold reads no
-// code (cell_decoding.h). A soft focus of sigma 1..1.4 px, as in phone photos of printed ChArUco
-// boards (cells of about 3 px), leaves isolated cells too faint for one threshold; on cells of
-// 5 px and more the same blur leaves the cells' centres clear.
+// Cells smaller than this (px) are read again through a fitted blur when the threshold reads them
+// near an id but cannot trust the reading (cell_decoding.h). A soft focus of sigma 1..1.4 px, as in
+// phone photos of printed ChArUco boards (cells of about 3 px), leaves isolated cells too faint for
+// one threshold; on cells of 5 px and more the same blur leaves the cells' centres clear.
 constexpr double kBlurReadMaxCellPx = 5;
 // How well the whole pattern must explain the pixels (rms, fraction of the contrast) to confirm a
 // reading through blur (pattern_refinement.h).
@@ -223,9 +223,11 @@ std::optional<Found> MarkerDetector::Impl::read_quad(const cv::Mat& gray,
     const std::optional<internal::CellGreys> greys =
         internal::sample_cells(gray, *grid_to_image, layout.cells, layout.quiet_ring);
     if (!greys) continue;
-    // A reading through blur is kept only once the pattern fit confirms it (below).
+    // A reading through blur is kept only once the pattern fit confirms it (below). Tiny cells
+    // are left to the segmentation's path (kTinyBorderCellPx), whose readings the fit must place.
+    const double cell_px = mean_side(corners) / layout.border_side;
     limits.read_through_blur = options.refine_corners && options.refine_from_pattern &&
-                               mean_side(corners) / layout.border_side < kBlurReadMaxCellPx;
+                               cell_px >= kTinyBorderCellPx && cell_px < kBlurReadMaxCellPx;
     for (std::size_t index : layout.decoders) {
       const std::optional<internal::DecodedCells> decoded = decoders[index].decode(*greys, limits);
       if (!decoded || (quad.gap_bridged && decoded->match.hamming > 0)) continue;
@@ -241,7 +243,6 @@ std::optional<Found> MarkerDetector::Impl::read_quad(const cv::Mat& gray,
       bool pattern_confirmed = false;
       if (options.refine_corners && options.refine_from_pattern &&
           mean_side(corners) * layout.cells / layout.border_side < kPatternFitMaxSidePx) {
-        const double cell_px = mean_side(corners) / layout.border_side;
         const std::optional<internal::PatternFit> fit = internal::refine_pattern(
             gray, *grid_to_image, family, sampled_code, kPatternFitMaxShiftCells, noise_grey,
             decoded->blur_sigma_cells * cell_px,

@@ -44,7 +44,7 @@ TEST(MarkerDetectorCharuco, SmallSoftMarkersOfPhonePhotosAreRead) {
     }
     markers += static_cast<int>(v.markers.size());
   }
-  // 333 of 340 read (OpenCV 4.6.s detectMarkers at its defaults: 317); 322 before the reading
+  // 333 of 340 read (OpenCV 4.6's detectMarkers at its defaults: 317); 322 before the reading
   // through blur.
   EXPECT_GE(found, 328) << found << " of " << markers;
   EXPECT_EQ(wrong, 0);
