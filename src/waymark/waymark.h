@@ -50,7 +50,9 @@
 #include <waymark/sim/scene_file.h>
 #include <waymark/sim/target_print_from_spec.h>
 
+#include <waymark/pose/marker_pose.h>
 #include <waymark/pose/planar_pose.h>
+#include <waymark/pose/pose_covariance.h>
 
 #include <waymark/calib/advice.h>
 #include <waymark/calib/calibrate_images.h>

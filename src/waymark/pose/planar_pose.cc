@@ -1,5 +1,6 @@
 #include <waymark/pose/planar_pose.h>
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <string>
@@ -75,30 +76,39 @@ PlanarPose solve_planar_pose(const Camera& camera,
   }
   struct Candidate {
     Rigid3 pose;
-    double rms;
+    double rms = 0;
+    bool refined = false;
   };
-  std::vector<Candidate> candidates;
-  for (int i = 0; i < count; ++i) {
+  const auto candidate = [&](int i) {
     const Rigid3 pose = to_rigid3(rvecs[i], tvecs[i]);
-    candidates.push_back({pose, reprojection_rms_px(camera, pose, points_in_target, points_px)});
-  }
-  if (candidates.size() == 2 && candidates[1].rms < candidates[0].rms) {
-    std::swap(candidates[0], candidates[1]);
-    std::swap(rvecs[0], rvecs[1]);
-    std::swap(tvecs[0], tvecs[1]);
-  }
-  // Only the winner is refined: started from the other closed-form solution, the refinement
-  // often slides into the winner's basin and would hide the ambiguity it is meant to show.
+    return Candidate{pose, reprojection_rms_px(camera, pose, points_in_target, points_px)};
+  };
+  std::vector<Candidate> closed_form;
+  for (int i = 0; i < count; ++i) closed_form.push_back(candidate(i));
+  std::vector<Candidate> candidates = closed_form;
   if (options.refine) {
-    cv::solvePnPRefineLM(object, image, k, d, rvecs[0], tvecs[0]);
-    const Rigid3 pose = to_rigid3(rvecs[0], tvecs[0]);
-    candidates[0] = {pose, reprojection_rms_px(camera, pose, points_in_target, points_px)};
+    for (int i = 0; i < count; ++i) {
+      cv::solvePnPRefineLM(object, image, k, d, rvecs[i], tvecs[i]);
+      candidates[i] = candidate(i);
+      candidates[i].refined = true;
+    }
   }
+  const auto by_rms = [](const Candidate& a, const Candidate& b) { return a.rms < b.rms; };
+  std::sort(candidates.begin(), candidates.end(), by_rms);
+  if (count == 2 && options.refine &&
+      rotation_angle_between_rad(candidates[0].pose, candidates[1].pose) <
+          PlanarPose::kCollapseAngleRad) {
+    // Both refinements ended in the same minimum: the worse closed-form start is the best
+    // estimate of the other pose there is.
+    candidates[1] = *std::max_element(closed_form.begin(), closed_form.end(), by_rms);
+  }
+  const Candidate& alternative = candidates.back();
   PlanarPose result;
   result.camera_from_target = candidates[0].pose;
   result.reprojection_rms_px = candidates[0].rms;
-  result.alternative_camera_from_target = candidates.back().pose;
-  result.alternative_reprojection_rms_px = candidates.back().rms;
+  result.alternative_camera_from_target = alternative.pose;
+  result.alternative_reprojection_rms_px = alternative.rms;
+  result.alternative_refined = alternative.refined;
   return result;
 }
 

@@ -2,8 +2,9 @@
 // The pose of a planar target from its 2-D/3-D correspondences, by minimising the reprojection
 // error. A planar target seen by a pinhole has up to two poses that explain the image almost
 // equally well (the planar ambiguity; Schweighofer & Pinz, PAMI 2006; Collins & Bartoli, IJCV
-// 2014); both are computed and the one with the lower error wins, with both errors reported so
-// a caller can tell when the choice is unsafe (few points, small target, far away).
+// 2014); both are computed (IPPE), both refined, and the one with the lower error wins, with
+// both errors reported so a caller can tell when the choice is unsafe (few points, small target,
+// far away).
 
 #include <vector>
 
@@ -15,20 +16,30 @@
 namespace waymark {
 
 struct PlanarPoseOptions {
-  // Levenberg-Marquardt refinement of the better closed-form (IPPE) solution; off only to
-  // study the closed-form start. Default on.
+  // Levenberg-Marquardt refinement of both closed-form (IPPE) solutions through the distortion
+  // model; off only to study the closed-form start. Default on.
   bool refine = true;
 };
 
 struct PlanarPose {
+  // The solution with the lower reprojection error, refined.
   Rigid3 camera_from_target;
   double reprojection_rms_px = 0;
-  // The other closed-form solution of the planar ambiguity (unrefined) and its RMS; equal to
-  // the best when the problem had only one. ambiguity_ratio = best / alternative RMS, in (0, 1]:
-  // near 1 means the image cannot tell the two poses apart.
+  // The other solution of the planar ambiguity and its RMS; equal to the best when the problem
+  // had only one. It is refined from its own closed-form start (alternative_refined); when that
+  // refinement slides into the best's basin (its rotation ends within kCollapseAngleRad of the
+  // best's), the closed-form solution is kept instead so the ambiguity stays visible, and
+  // alternative_refined is false.
   Rigid3 alternative_camera_from_target;
   double alternative_reprojection_rms_px = 0;
+  bool alternative_refined = false;
+  // best / alternative RMS, in [0, 1]: near 1 means the image cannot tell the two poses apart.
+  // 1 when the alternative fits exactly too (or there was only one solution).
   double ambiguity_ratio() const;
+
+  // Two refined solutions whose rotations are closer than this (0.1 degree) are one minimum:
+  // the two minima of the planar ambiguity lie degrees apart, mirrored about the line of sight.
+  static constexpr double kCollapseAngleRad = 1.7e-3;
 };
 
 // points_in_target: z = 0 for every point (the target plane); at least 4 points, not all on a

@@ -79,6 +79,30 @@ TEST(PlanarPose, SmallFarTargetIsFlaggedAmbiguous) {
   EXPECT_GT(pose.ambiguity_ratio(), 0.5);
 }
 
+TEST(PlanarPose, RefinesBothSolutions) {
+  // Refining the alternative from its own closed-form start lowers its error too, and keeps it
+  // in its own minimum, mirrored about the line of sight, not in the best's.
+  const Camera camera = test_camera();
+  const auto points = grid_points(2, 2, 0.03);
+  const Rigid3 truth = Rigid3::from_rpy_deg({170, 8, 30}, Eigen::Vector3d(0.05, 0, 1.5));
+  auto px = project_all(camera, truth, points);
+  std::mt19937 rng(33);
+  std::normal_distribution<double> noise(0, 0.1);
+  for (auto& p : px) p += Eigen::Vector2d(noise(rng), noise(rng));
+  PlanarPoseOptions closed_form;
+  closed_form.refine = false;
+  const PlanarPose start = solve_planar_pose(camera, points, px, closed_form);
+  const PlanarPose refined = solve_planar_pose(camera, points, px);
+  EXPECT_FALSE(start.alternative_refined);
+  EXPECT_TRUE(refined.alternative_refined);
+  EXPECT_LE(refined.reprojection_rms_px, refined.alternative_reprojection_rms_px);
+  EXPECT_LE(std::max(refined.reprojection_rms_px, refined.alternative_reprojection_rms_px),
+            std::max(start.reprojection_rms_px, start.alternative_reprojection_rms_px));
+  EXPECT_GT(rotation_angle_between_rad(refined.camera_from_target,
+                                       refined.alternative_camera_from_target),
+            0.1);
+}
+
 TEST(PlanarPose, RejectsBadInput) {
   const Camera camera = test_camera();
   const auto points = grid_points(3, 3, 0.02);
