@@ -1,8 +1,9 @@
 // Target specs, the text after --target and a scene file's `spec:` (boards/target_spec.h,
 // markers/marker_spec.h): the input is the spec text. Each parser must return a target or throw
 // waymark::Error. A marker spec that parses must parse again from its describe() to the same
-// marker, since records and messages quote that text for the user to paste back. Every spec is
-// also printed (sim/target_print_from_spec.h), as `waymark render` does.
+// marker (a family spec, marker:FAMILY:SIDE, to the same family), since records and messages
+// quote that text for the user to paste back. Every spec is also printed
+// (sim/target_print_from_spec.h), as `waymark render` does.
 
 #include <cmath>
 #include <cstddef>
@@ -42,6 +43,20 @@ void parse_marker(std::string_view text) {
       "describe() parses back to the same marker");
 }
 
+void parse_marker_family(std::string_view text) {
+  waymark::MarkerFamilySpec spec;
+  try {
+    spec = waymark::parse_marker_family_spec(text);
+  } catch (const waymark::Error&) {
+    return;
+  }
+  waymark::fuzz::check(spec.side_m > 0 && std::isfinite(spec.side_m),
+                       "a marker family's side is a positive length");
+  const waymark::MarkerFamilySpec again = waymark::parse_marker_family_spec(spec.describe());
+  waymark::fuzz::check(again.family == spec.family && again.side_form == spec.side_form,
+                       "describe() parses back to the same family spec");
+}
+
 void print_target(std::string_view text) {
   try {
     waymark::target_print_from_spec(text);
@@ -55,6 +70,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   const std::string_view text(reinterpret_cast<const char*>(data), size);
   parse_checkerboard(text);
   parse_marker(text);
+  parse_marker_family(text);
   print_target(text);
   return 0;
 }

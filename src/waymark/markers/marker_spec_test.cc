@@ -118,5 +118,51 @@ TEST(MarkerSpec, MalformedTextsSayWhatIsExpected) {
   }
 }
 
+std::string family_parse_error(const std::string& text) {
+  try {
+    parse_marker_family_spec(text);
+  } catch (const InvalidArgument& error) {
+    return error.what();
+  }
+  return "";
+}
+
+TEST(MarkerFamilySpec, ParsesFamilyAndSideInEachForm) {
+  const MarkerFamilySpec plain = parse_marker_family_spec("marker:apriltag_36h11:80mm");
+  ASSERT_NE(plain.family, nullptr);
+  EXPECT_EQ(plain.family->name(), "apriltag_36h11");
+  EXPECT_DOUBLE_EQ(plain.side_m, 0.08);
+  EXPECT_EQ(plain.side_form, MarkerSideForm::kPlain);
+  EXPECT_DOUBLE_EQ(parse_marker_family_spec("marker:aruco_6x6_250:printed=5cm").side_m, 0.05);
+  // The same 90 mm apriltag_41h12 as marker:apriltag_41h12:0:border=50mm.
+  const MarkerFamilySpec border = parse_marker_family_spec("marker:apriltag_41h12:border=50mm");
+  EXPECT_EQ(border.side_form, MarkerSideForm::kBorder);
+  EXPECT_DOUBLE_EQ(border.side_m, parse_marker_spec("marker:apriltag_41h12:0:border=50mm").side_m);
+  for (const char* text : {"marker:apriltag_36h11:80mm", "marker:aruco_6x6_250:printed=50mm",
+                           "marker:apriltag_41h12:border=50mm"}) {
+    EXPECT_EQ(parse_marker_family_spec(text).describe(), text);
+  }
+}
+
+TEST(MarkerFamilySpec, BadTextsNameTheProblemAndTheForm) {
+  struct Case {
+    const char* text;
+    const char* why;
+  };
+  for (const Case& c :
+       {Case{"marker:apriltag_36h11:80", "no unit"},
+        Case{"marker:apriltag_36h12:80mm", "unknown marker family 'apriltag_36h12'"},
+        Case{"marker:apriltag_36h11:0:80mm", "it names an id"},
+        Case{"marker:apriltag_36h11", "the side is missing"},
+        Case{"checkerboard:9x6:25mm", "not a marker"},
+        Case{"marker:apriltag_41h12:foo=50mm", "'foo='"}}) {
+    const std::string message = family_parse_error(c.text);
+    EXPECT_NE(message.find(c.why), std::string::npos) << c.text << ": " << message;
+    EXPECT_NE(message.find(c.text), std::string::npos) << message;
+  }
+  EXPECT_NE(family_parse_error("marker:apriltag_36h11:80").find("expected marker:FAMILY:SIDE"),
+            std::string::npos);
+}
+
 }  // namespace
 }  // namespace waymark
