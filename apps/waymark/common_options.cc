@@ -49,7 +49,7 @@ void require_views_for_cameras(const std::vector<std::string>& inputs, int views
 void add_full_precision_flag(CLI::App& cmd, bool& full_precision) {
   cmd.add_flag("--full-precision", full_precision,
                "JSON numbers with every digit computed; by default rounded to 1e-4 px, 1e-6 m, "
-               "1e-6 s, 1e-4 degrees, 1e-3 ms and 1e-6 for rvec and quaternions");
+               "1e-3 mm, 1e-6 s, 1e-4 degrees, 1e-3 ms and 1e-6 for rvec and quaternions");
 }
 
 nlohmann::json as_written(const nlohmann::json& record, bool full_precision) {

@@ -171,6 +171,35 @@ void draw_axes(cv::Mat& image, const Camera& camera, const Rigid3& camera_from_t
   }
 }
 
+void draw_cube(cv::Mat& image, const Camera& camera, const Rigid3& camera_from_target,
+               double side_m, const cv::Scalar& colour_bgr) {
+  check_image(image);
+  if (!(side_m > 0) || !std::isfinite(side_m)) {
+    throw InvalidArgument("cube side must be a positive number of metres, got " +
+                          std::to_string(side_m));
+  }
+  const ViewCone cone(camera);
+  const double h = 0.5 * side_m;
+  // Base corners 0..3 and top corners 4..7, each top above its base corner.
+  std::array<Eigen::Vector3d, 8> corners_in_camera;
+  const std::array<Eigen::Vector2d, 4> square = {Eigen::Vector2d(-h, h), Eigen::Vector2d(h, h),
+                                                 Eigen::Vector2d(h, -h), Eigen::Vector2d(-h, -h)};
+  for (int i = 0; i < 4; ++i) {
+    corners_in_camera[i] = camera_from_target * Eigen::Vector3d(square[i].x(), square[i].y(), 0);
+    corners_in_camera[i + 4] =
+        camera_from_target * Eigen::Vector3d(square[i].x(), square[i].y(), side_m);
+  }
+  for (int i = 0; i < 4; ++i) {
+    const int next = (i + 1) % 4;
+    draw_projected_segment(image, camera, cone, corners_in_camera[i], corners_in_camera[next],
+                           colour_bgr);
+    draw_projected_segment(image, camera, cone, corners_in_camera[i + 4],
+                           corners_in_camera[next + 4], colour_bgr);
+    draw_projected_segment(image, camera, cone, corners_in_camera[i], corners_in_camera[i + 4],
+                           colour_bgr);
+  }
+}
+
 void draw_cross(cv::Mat& image, const Eigen::Vector2d& point_px, const cv::Scalar& colour_bgr,
                 int size_px, const std::string& label) {
   check_image(image);

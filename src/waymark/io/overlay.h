@@ -48,6 +48,14 @@ void draw_numbered_points(cv::Mat& image, const std::vector<Eigen::Vector2d>& po
 void draw_axes(cv::Mat& image, const Camera& camera, const Rigid3& camera_from_target,
                double axis_length_m);
 
+// The edges of a cube standing on the target's face: its base the square of side `side_m`
+// centred on the target's origin in its plane z = 0, its top at z = side_m (out of the face),
+// projected and clipped as draw_axes does, 2 px wide in `colour_bgr`. On a marker pose it shows
+// at a glance which way the face points, so a flipped (ambiguous) pose stands out. Throws
+// InvalidArgument unless side_m is finite and > 0.
+void draw_cube(cv::Mat& image, const Camera& camera, const Rigid3& camera_from_target,
+               double side_m, const cv::Scalar& colour_bgr = cv::Scalar(255, 0, 255));
+
 // A "+" of `size_px` total width (> 0) centred on the point, 1 px wide, with `label` (may be
 // empty) to its upper right in the same colour.
 void draw_cross(cv::Mat& image, const Eigen::Vector2d& point_px, const cv::Scalar& colour_bgr,

@@ -185,6 +185,25 @@ TEST(DrawAxes, InvalidLengthOrImageIsInvalidArgument) {
   EXPECT_THROW(draw_numbered_points(empty, {}), InvalidArgument);
 }
 
+TEST(DrawCube, EdgesOfBaseAndTopWhereThePinholePutsThem) {
+  cv::Mat image = black_image();
+  draw_cube(image, kCamera, facing_camera({0.0, 0.0, 1.0}), 0.2, cv::Scalar(255, 0, 255));
+  // The base's top edge (y up in the target is -y in the camera), the top face 0.2 m nearer,
+  // and a vertical edge between them; magenta is blue and red.
+  EXPECT_TRUE(colour_near(image, pinhole(0.0, -0.1, 1.0), true, false, true)) << "base";
+  EXPECT_TRUE(colour_near(image, pinhole(0.0, -0.1, 0.8), true, false, true)) << "top";
+  EXPECT_TRUE(colour_near(image, pinhole(0.1, 0.1, 0.9), true, false, true)) << "side edge";
+  EXPECT_EQ(lit_pixels(image(cv::Rect(310, 230, 20, 20))), 0);  // nothing inside the faces
+}
+
+TEST(DrawCube, NothingBehindTheCameraAndBadSideRejected) {
+  cv::Mat image = black_image();
+  draw_cube(image, kCamera, facing_camera({0.0, 0.0, -1.0}), 0.2);
+  EXPECT_EQ(lit_pixels(image), 0);
+  EXPECT_THROW(draw_cube(image, kCamera, Rigid3(), 0.0), InvalidArgument);
+  EXPECT_THROW(draw_cube(image, kCamera, Rigid3(), std::nan("")), InvalidArgument);
+}
+
 TEST(DrawCross, ArmsAndLabelInTheColour) {
   cv::Mat image = black_image();
   draw_cross(image, {200, 100}, cv::Scalar(255, 0, 255), 11, "centre");

@@ -37,7 +37,7 @@ int decimals_for_key(std::string_view key) {
   if (key == "rvec" || key == "quaternion_wxyz") return 6;
   const auto ends_with = [&](std::string_view suffix) { return key.ends_with(suffix); };
   if (ends_with("_px") || ends_with("_deg")) return 4;
-  if (ends_with("_ms")) return 3;
+  if (ends_with("_ms") || ends_with("_mm")) return 3;
   if (ends_with("_m") || ends_with("_s")) return 6;
   return -1;
 }

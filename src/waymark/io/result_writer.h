@@ -55,7 +55,8 @@ class CsvWriter {
 // `record` with its numbers rounded to what their unit makes meaningful, so that a record fits on
 // a screen: the unit is read from the key, as waymark's field names carry it. Numbers under a
 // key ending in _px get 4 decimals (1e-4 px), _m and _s 6 (a micrometre, a microsecond), _deg 4,
-// _ms 3; under `rvec` (radians) and `quaternion_wxyz` 6. Arrays under such a key (corners_px:
+// _ms and _mm 3; under `rvec` (radians) and `quaternion_wxyz` 6. Arrays under such a key
+// (corners_px:
 // [[x, y], ...]) are rounded throughout; numbers under any other key (counts, distortion
 // coefficients, grey levels) are kept as they are, as are non-finite numbers.
 nlohmann::json rounded_by_unit(const nlohmann::json& record);

@@ -64,6 +64,7 @@ TEST(RoundedByUnit, RoundsByTheKeysUnitAndKeepsTheRest) {
       {"boards",
        {{{"corners_px", {{100.123456789, 200.98765}, {-0.00001, 3.0}}},
          {"tvec_m", {0.0123456789, -0.5, 1.0000004}},
+         {"sigma_mm", {0.12345678, 2.0}},
          {"rpy_deg", {179.99999, -12.345678, 0.5}},
          {"rvec", {3.14159265358979, 0.0, -1e-9}},
          {"quaternion_wxyz", {0.70710678118, 0.0, 0.70710678118, 0.0}},
@@ -80,6 +81,7 @@ TEST(RoundedByUnit, RoundsByTheKeysUnitAndKeepsTheRest) {
   EXPECT_EQ(board["corners_px"][1][0].dump(), "0.0");  // rounded to zero, without a sign
   EXPECT_EQ(board["tvec_m"][0].get<double>(), 0.012346);
   EXPECT_EQ(board["tvec_m"][2].get<double>(), 1.0);
+  EXPECT_EQ(board["sigma_mm"][0].get<double>(), 0.123);
   EXPECT_EQ(board["rpy_deg"][0].get<double>(), 180.0);
   EXPECT_EQ(board["rpy_deg"][1].get<double>(), -12.3457);
   EXPECT_EQ(board["rvec"][0].get<double>(), 3.141593);
