@@ -1,5 +1,6 @@
 #include "marker_record.h"
 
+#include <iterator>
 #include <string_view>
 
 #include <waymark/io/result_writer.h>
@@ -10,29 +11,114 @@ namespace {
 constexpr std::string_view kCornerNames[] = {"top_left", "top_right", "bottom_right",
                                              "bottom_left"};
 
+constexpr const char* kPoseColumns[] = {"rvec_x",
+                                        "rvec_y",
+                                        "rvec_z",
+                                        "tvec_x_m",
+                                        "tvec_y_m",
+                                        "tvec_z_m",
+                                        "quaternion_w",
+                                        "quaternion_x",
+                                        "quaternion_y",
+                                        "quaternion_z",
+                                        "distance_m",
+                                        "reprojection_rms_px",
+                                        "alternative_rvec_x",
+                                        "alternative_rvec_y",
+                                        "alternative_rvec_z",
+                                        "alternative_tvec_x_m",
+                                        "alternative_tvec_y_m",
+                                        "alternative_tvec_z_m",
+                                        "alternative_reprojection_rms_px",
+                                        "alternative_refined",
+                                        "ambiguous",
+                                        "ambiguity_ratio",
+                                        "sigma_x_mm",
+                                        "sigma_y_mm",
+                                        "sigma_z_mm",
+                                        "sigma_along_ray_mm",
+                                        "sigma_x_deg",
+                                        "sigma_y_deg",
+                                        "sigma_z_deg",
+                                        "corner_sigma_px"};
+
+nlohmann::json to_array(const Eigen::Vector3d& v) { return {v.x(), v.y(), v.z()}; }
+nlohmann::json to_array(const Eigen::Vector4d& v) { return {v[0], v[1], v[2], v[3]}; }
+
+void add_pose(nlohmann::json& marker, const MarkerPose& pose) {
+  const Rigid3& best = pose.best.camera_from_marker;
+  const Rigid3& other = pose.alternative.camera_from_marker;
+  marker["rvec"] = to_array(best.rvec());
+  marker["tvec_m"] = to_array(best.translation_m());
+  marker["quaternion_wxyz"] = to_array(best.quaternion_wxyz());
+  marker["distance_m"] = best.translation_m().norm();
+  marker["reprojection_rms_px"] = pose.best.reprojection_rms_px;
+  marker["alternative"] = {{"rvec", to_array(other.rvec())},
+                           {"tvec_m", to_array(other.translation_m())},
+                           {"reprojection_rms_px", pose.alternative.reprojection_rms_px},
+                           {"refined", pose.alternative_refined}};
+  marker["ambiguous"] = pose.ambiguous;
+  marker["ambiguity_ratio"] = pose.ambiguity_ratio;
+  marker["sigma_mm"] = to_array(pose.sigma.translation_mm);
+  marker["sigma_along_ray_mm"] = pose.sigma.along_ray_mm;
+  marker["sigma_deg"] = to_array(pose.sigma.rotation_deg);
+  marker["corner_sigma_px"] = pose.corner_sigma_px;
+}
+
+void append_pose_cells(std::vector<std::string>& row, const MarkerPose& pose) {
+  const auto numbers = [&](const auto& values) {
+    for (double v : values) row.push_back(csv_number(v));
+  };
+  const Rigid3& best = pose.best.camera_from_marker;
+  const Rigid3& other = pose.alternative.camera_from_marker;
+  numbers(best.rvec());
+  numbers(best.translation_m());
+  numbers(best.quaternion_wxyz());
+  row.push_back(csv_number(best.translation_m().norm()));
+  row.push_back(csv_number(pose.best.reprojection_rms_px));
+  numbers(other.rvec());
+  numbers(other.translation_m());
+  row.push_back(csv_number(pose.alternative.reprojection_rms_px));
+  row.push_back(pose.alternative_refined ? "true" : "false");
+  row.push_back(pose.ambiguous ? "true" : "false");
+  row.push_back(csv_number(pose.ambiguity_ratio));
+  numbers(pose.sigma.translation_mm);
+  row.push_back(csv_number(pose.sigma.along_ray_mm));
+  numbers(pose.sigma.rotation_deg);
+  row.push_back(csv_number(pose.corner_sigma_px));
+}
+
 }  // namespace
 
-nlohmann::json to_json(const MarkerFrameReport& report) {
+nlohmann::json to_json(const MarkerFrameReport& report, bool with_pose) {
   nlohmann::json markers = nlohmann::json::array();
-  for (const MarkerDetection& m : report.markers) {
+  for (std::size_t i = 0; i < report.markers.size(); ++i) {
+    const MarkerDetection& m = report.markers[i];
     nlohmann::json corners = nlohmann::json::array();
     for (const Eigen::Vector2d& c : m.corners_px) corners.push_back({c.x(), c.y()});
-    markers.push_back({{"family", std::string(m.family->name())},
-                       {"id", m.id},
-                       {"corners_px", std::move(corners)},
-                       {"hamming", m.hamming},
-                       {"margin", m.margin}});
+    nlohmann::json marker = {{"family", std::string(m.family->name())},
+                             {"id", m.id},
+                             {"corners_px", std::move(corners)},
+                             {"hamming", m.hamming},
+                             {"margin", m.margin}};
+    if (with_pose) add_pose(marker, report.poses.at(i));
+    markers.push_back(std::move(marker));
   }
   nlohmann::json record = {{"frame", report.frame},         {"source", report.source},
                            {"time_s", report.time_s},       {"detected", !report.markers.empty()},
                            {"detect_ms", report.detect_ms}, {"markers", std::move(markers)}};
+  if (with_pose) record["solve_ms"] = report.solve_ms;
   if (!report.error.empty()) record["error"] = report.error;
   return record;
 }
 
-std::vector<std::string> marker_csv_header() {
+std::vector<std::string> marker_csv_header(bool with_pose) {
   std::vector<std::string> header = {"frame",  "source", "time_s",  "detected", "detect_ms",
                                      "family", "id",     "hamming", "margin"};
+  if (with_pose) {
+    header.insert(header.begin() + 5, "solve_ms");
+    header.insert(header.end(), std::begin(kPoseColumns), std::end(kPoseColumns));
+  }
   for (const std::string_view corner : kCornerNames) {
     header.push_back(std::string(corner) + "_x_px");
     header.push_back(std::string(corner) + "_y_px");
@@ -41,23 +127,27 @@ std::vector<std::string> marker_csv_header() {
   return header;
 }
 
-std::vector<std::vector<std::string>> marker_csv_rows(const MarkerFrameReport& report) {
-  const std::vector<std::string> frame_cells = {
+std::vector<std::vector<std::string>> marker_csv_rows(const MarkerFrameReport& report,
+                                                      bool with_pose) {
+  std::vector<std::string> frame_cells = {
       std::to_string(report.frame), report.source, csv_number(report.time_s),
       report.markers.empty() ? "false" : "true", csv_number(report.detect_ms)};
+  if (with_pose) frame_cells.push_back(csv_number(report.solve_ms));
   std::vector<std::vector<std::string>> rows;
   if (report.markers.empty()) {
     rows.push_back(frame_cells);
-    rows.back().resize(marker_csv_header().size());
+    rows.back().resize(marker_csv_header(with_pose).size());
     rows.back().back() = report.error;
     return rows;
   }
-  for (const MarkerDetection& m : report.markers) {
+  for (std::size_t i = 0; i < report.markers.size(); ++i) {
+    const MarkerDetection& m = report.markers[i];
     std::vector<std::string> row = frame_cells;
     row.push_back(std::string(m.family->name()));
     row.push_back(std::to_string(m.id));
     row.push_back(std::to_string(m.hamming));
     row.push_back(csv_number(m.margin));
+    if (with_pose) append_pose_cells(row, report.poses.at(i));
     for (const Eigen::Vector2d& c : m.corners_px) {
       row.push_back(csv_number(c.x()));
       row.push_back(csv_number(c.y()));

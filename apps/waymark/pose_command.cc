@@ -1,58 +1,104 @@
-// waymark pose --camera FILE --target checkerboard:COLSxROWS:SQUARE INPUT...
-// Detects the target and solves camera_from_board in every frame; --smooth filters the pose.
+// waymark pose --camera FILE --target checkerboard:COLSxROWS:SQUARE | marker:FAMILY:SIDE INPUT...
+// Detects the target and solves its pose in the camera frame in every frame: camera_from_board
+// (--smooth filters it), or camera_from_marker for every marker of the family, with both
+// solutions of the planar ambiguity and the pose's standard deviations.
 
 #include <iostream>
 #include <memory>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include <waymark/boards/target_spec.h>
+#include <waymark/core/error.h>
 #include <waymark/io/camera_file.h>
 #include <waymark/io/frame_source.h>
+#include <waymark/markers/marker_spec.h>
 
 #include "checkerboard_run.h"
 #include "commands.h"
 #include "common_options.h"
+#include "marker_run.h"
 
 namespace waymark::cli {
+namespace {
+
+constexpr std::string_view kMarkerPrefix = "marker:";
+
+struct PoseArgs {
+  std::string camera_file;
+  std::string target;
+  std::vector<std::string> inputs;
+  bool csv = false;
+  bool smooth = false;
+  bool full_precision = false;
+  std::string annotate_dir;
+};
+
+void run_marker_poses(const PoseArgs& args) {
+  if (args.smooth) {
+    throw InvalidArgument("--smooth filters a checkerboard's pose; it does not take markers yet");
+  }
+  MarkerPoseTarget target{parse_marker_family_spec(args.target), load_camera(args.camera_file), {}};
+  MarkerRunOptions options;
+  options.detector.families = {std::string(target.markers.family->name())};
+  options.pose = std::move(target);
+  options.csv = args.csv;
+  options.full_precision = args.full_precision;
+  if (!args.annotate_dir.empty()) options.annotate_dir = args.annotate_dir;
+  const std::unique_ptr<FrameSource> source = open_frame_source(args.inputs, {});
+  run_markers(*source, options, std::cout);
+}
+
+void run_board_pose(const PoseArgs& args) {
+  const Checkerboard board = parse_checkerboard_spec(args.target);
+  CheckerboardRunOptions options;
+  options.target_spec = args.target;
+  options.camera = load_camera(args.camera_file);
+  options.csv = args.csv;
+  options.smooth = args.smooth;
+  options.full_precision = args.full_precision;
+  if (!args.annotate_dir.empty()) options.annotate_dir = args.annotate_dir;
+  const std::unique_ptr<FrameSource> source = open_frame_source(args.inputs, {});
+  run_checkerboard(*source, board, options, std::cout);
+}
+
+}  // namespace
 
 void add_pose_command(CLI::App& app) {
-  struct Args {
-    std::string camera_file;
-    std::string target;
-    std::vector<std::string> inputs;
-    bool csv = false;
-    bool smooth = false;
-    bool full_precision = false;
-    std::string annotate_dir;
-  };
-  auto args = std::make_shared<Args>();
+  auto args = std::make_shared<PoseArgs>();
   CLI::App* cmd = app.add_subcommand(
       "pose", "Detect a target and give its 6-DOF pose in the camera frame, per frame");
   add_camera_option(*cmd, args->camera_file);
-  add_checkerboard_target_option(*cmd, args->target);
+  cmd->add_option("--target", args->target,
+                  "checkerboard:COLSxROWS:SQUARE (COLSxROWS inner corners, e.g. "
+                  "checkerboard:9x6:25mm) or marker:FAMILY:SIDE, every marker of the family "
+                  "printed SIDE wide (e.g. marker:apriltag_36h11:80mm)")
+      ->required();
   add_inputs_option(*cmd, args->inputs);
   cmd->add_flag("--csv", args->csv, "write CSV instead of JSON lines");
   add_full_precision_flag(*cmd, args->full_precision);
   cmd->add_flag("--smooth", args->smooth,
-                "filter the pose over time (removes jitter, follows motion; resets when lost)");
+                "checkerboards: filter the pose over time (removes jitter, follows motion; "
+                "resets when lost)");
   cmd->add_option("--annotate", args->annotate_dir,
-                  "write each frame with corners, board axes and centre drawn into this folder, "
-                  "named after its source: left01.jpg -> left01.png, a video's frame 17 -> "
-                  "<video>_0017.png");
+                  "write each frame with corners and the pose drawn into this folder (a board's "
+                  "axes and centre; each marker's axes and a cube on its face), named after its "
+                  "source: left01.jpg -> left01.png, a video's frame 17 -> <video>_0017.png");
   cmd->callback([args] {
-    const Checkerboard board = parse_checkerboard_spec(args->target);
-    CheckerboardRunOptions options;
-    options.target_spec = args->target;
-    options.camera = load_camera(args->camera_file);
-    options.csv = args->csv;
-    options.smooth = args->smooth;
-    options.full_precision = args->full_precision;
-    if (!args->annotate_dir.empty()) options.annotate_dir = args->annotate_dir;
-    const std::unique_ptr<FrameSource> source = open_frame_source(args->inputs, {});
-    run_checkerboard(*source, board, options, std::cout);
+    if (std::string_view(args->target).starts_with(kMarkerPrefix)) {
+      run_marker_poses(*args);
+    } else {
+      run_board_pose(*args);
+    }
   });
-  cmd->footer(std::string(kLengthHelp) + "\n" + kExitCodesHelp + "\n");
+  cmd->footer(
+      std::string("A marker's pose comes with the other solution of the planar ambiguity\n"
+                  "(\"alternative\") and \"ambiguous\" when the image cannot tell the two apart\n"
+                  "(small, far or nearly frontal markers): then use it only with other evidence.\n"
+                  "sigma_mm and sigma_deg assume corners good to 0.1 px or to the fit's residual,\n"
+                  "whichever is larger.\n") +
+      kMarkerSizeHelp + "\n" + kLengthHelp + "\n" + kExitCodesHelp + "\n");
 }
 
 }  // namespace waymark::cli

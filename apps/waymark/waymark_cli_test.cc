@@ -293,6 +293,105 @@ TEST_F(CliTest, DetectFindsMarkersOfSeveralFamiliesInOnePass) {
             0u);
 }
 
+// The scene's camera as an OpenCV calibration file, for pose on its renders.
+void write_desk_camera(const fs::path& path) {
+  std::ofstream(path) << "%YAML:1.0\n---\nimage_width: 640\nimage_height: 480\n"
+                         "camera_matrix: !!opencv-matrix\n   rows: 3\n   cols: 3\n   dt: d\n"
+                         "   data: [ 560., 0., 319.5, 0., 560., 239.5, 0., 0., 1. ]\n"
+                         "distortion_coefficients: !!opencv-matrix\n   rows: 5\n   cols: 1\n"
+                         "   dt: d\n   data: [ -0.05, 0.01, 0., 0., 0. ]\n";
+}
+
+// pose --target marker:FAMILY:SIDE: every marker of the family with its pose, the other solution,
+// the ambiguity and the standard deviations; the rendered truth within them. border= gives the
+// same marker as its printed side.
+TEST_F(CliTest, PoseOfEveryMarkerOfAFamilyMatchesTheRenderedTruth) {
+  const fs::path scene = fs::path(WAYMARK_SOURCE_DIR) / "examples/scenes/markers_desk.yaml";
+  ASSERT_EQ(run("render " + scene.string() + " -o " + (dir_ / "desk").string()).exit_code, 0);
+  write_desk_camera(dir_ / "camera.yml");
+  nlohmann::json truth;
+  std::ifstream(dir_ / "desk" / "ground_truth.json") >> truth;
+  struct Case {
+    std::string target;
+    std::string truth_name;
+  };
+  for (const Case& c : {Case{"marker:apriltag_36h11:80mm", "tag36h11_7"},
+                        Case{"marker:aruco_6x6_250:printed=60mm", "aruco6x6_42"},
+                        Case{"marker:apriltag_41h12:border=50mm", "tag41h12_100"}}) {
+    const CliRun r =
+        run("pose --camera " + (dir_ / "camera.yml").string() + " --target " + c.target +
+            " --annotate " + (dir_ / "ann").string() + " " + (dir_ / "desk").string());
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    const auto lines = json_lines(r.out);
+    ASSERT_EQ(lines.size(), 2u);
+    for (std::size_t f = 0; f < lines.size(); ++f) {
+      EXPECT_GE(lines[f]["detect_ms"].get<double>(), 0.0);
+      EXPECT_GE(lines[f]["solve_ms"].get<double>(), 0.0);
+      ASSERT_EQ(lines[f]["markers"].size(), 1u) << c.target << " frame " << f;
+      const auto& m = lines[f]["markers"][0];
+      const auto target =
+          std::find_if(truth["frames"][f]["targets"].begin(), truth["frames"][f]["targets"].end(),
+                       [&](const auto& t) { return t["name"] == c.truth_name; });
+      ASSERT_NE(target, truth["frames"][f]["targets"].end());
+      for (int k = 0; k < 3; ++k) {
+        // Within 3 sigma of the truth (sigma_mm holds 0.1 px corners; these are better).
+        EXPECT_NEAR(m["tvec_m"][k].get<double>(), (*target)["tvec_m"][k].get<double>(),
+                    3e-3 * m["sigma_mm"][k].get<double>())
+            << c.target << " frame " << f << " axis " << k;
+      }
+      EXPECT_EQ(m["rvec"].size(), 3u);
+      EXPECT_EQ(m["quaternion_wxyz"].size(), 4u);
+      EXPECT_GT(m["distance_m"].get<double>(), 0.5);
+      EXPECT_LT(m["reprojection_rms_px"].get<double>(), 0.2);
+      EXPECT_GT(m["alternative"]["reprojection_rms_px"].get<double>(),
+                m["reprojection_rms_px"].get<double>());
+      EXPECT_EQ(m["alternative"]["tvec_m"].size(), 3u);
+      EXPECT_FALSE(m["ambiguous"].get<bool>()) << "0.6-1 m, 55-100 px, tilted 15-45 degrees";
+      EXPECT_LT(m["ambiguity_ratio"].get<double>(), 0.1);
+      EXPECT_EQ(m["sigma_deg"].size(), 3u);
+      EXPECT_GT(m["sigma_along_ray_mm"].get<double>(), 0.0);
+    }
+    EXPECT_TRUE(fs::exists(dir_ / "ann" / "frame_0001.png"));
+  }
+  // CSV: the detection columns, then the pose's, one row per marker and frame.
+  const CliRun csv = run("pose --csv --camera " + (dir_ / "camera.yml").string() +
+                         " --target marker:apriltag_36h11:80mm " + (dir_ / "desk").string());
+  ASSERT_EQ(csv.exit_code, 0) << csv.err;
+  EXPECT_EQ(std::count(csv.out.begin(), csv.out.end(), '\n'), 1 + 2);
+  EXPECT_EQ(csv.out.rfind("frame,source,time_s,detected,detect_ms,solve_ms,family,id,hamming,"
+                          "margin,rvec_x,",
+                          0),
+            0u);
+  EXPECT_NE(csv.out.find(",ambiguous,ambiguity_ratio,sigma_x_mm,"), std::string::npos);
+}
+
+// A marker target the pose cannot use: "error: " naming the spec and what is wrong, exit 2,
+// nothing on stdout.
+TEST_F(CliTest, BadMarkerTargetsAreUsageErrors) {
+  const std::string camera_and_photo = " --camera " +
+                                       (kOpenCvData / "left_intrinsics.yml").string() + " " +
+                                       (kOpenCvData / "left01.jpg").string();
+  struct Case {
+    std::string args;
+    std::string message_part;
+  };
+  for (const Case& c : {
+           Case{"pose --target marker:apriltag_36h11:80",
+                "'marker:apriltag_36h11:80': length '80': no unit"},
+           Case{"pose --target marker:apriltag_99h1:80mm", "unknown marker family 'apriltag_99h1'"},
+           Case{"pose --target marker:apriltag_36h11:7:80mm", "it names an id"},
+           Case{"pose --target marker:apriltag_41h12:side=50mm", "neither printed= nor border="},
+           Case{"pose --smooth --target marker:apriltag_36h11:80mm",
+                "--smooth filters a checkerboard's pose"},
+       }) {
+    const CliRun r = run(c.args + camera_and_photo);
+    EXPECT_EQ(r.exit_code, 2) << c.args << "\n" << r.err;
+    EXPECT_EQ(r.err.rfind("error: ", 0), 0u) << c.args << "\n" << r.err;
+    EXPECT_NE(r.err.find(c.message_part), std::string::npos) << c.args << "\n" << r.err;
+    EXPECT_TRUE(r.out.empty()) << c.args << "\n" << r.out;
+  }
+}
+
 // A frame that cannot be read, whether it is the only input or one file of a folder, gets a
 // record with "error" in its place; the run goes on and exits 3. libjpeg's own words reach the
 // record, not the terminal.
@@ -350,11 +449,12 @@ TEST_F(CliTest, CameraOfAnotherImageSizeIsRefused) {
   cv::resize(cv::imread((kOpenCvData / "left01.jpg").string()), big, cv::Size(1280, 960));
   const fs::path image = dir_ / "big.png";
   cv::imwrite(image.string(), big);
-  const std::string camera_and_target = "--camera " +
-                                        (kOpenCvData / "left_intrinsics.yml").string() +
-                                        " --target checkerboard:9x6:25mm " + image.string();
-  for (const char* verb : {"pose", "check-calibration"}) {
-    const CliRun r = run(std::string(verb) + " " + camera_and_target);
+  const std::string camera = "--camera " + (kOpenCvData / "left_intrinsics.yml").string();
+  for (const std::string verb_and_target :
+       {"pose --target checkerboard:9x6:25mm", "pose --target marker:apriltag_36h11:80mm",
+        "check-calibration --target checkerboard:9x6:25mm"}) {
+    const std::string verb = verb_and_target.substr(0, verb_and_target.find(' '));
+    const CliRun r = run(verb_and_target + " " + camera + " " + image.string());
     EXPECT_EQ(r.exit_code, 2) << verb;
     EXPECT_EQ(r.err.rfind("error: the camera file is for 640x480 images but", 0), 0u)
         << verb << ": " << r.err;
