@@ -293,22 +293,14 @@ TEST_F(CliTest, DetectFindsMarkersOfSeveralFamiliesInOnePass) {
             0u);
 }
 
-// The scene's camera as an OpenCV calibration file, for pose on its renders.
-void write_desk_camera(const fs::path& path) {
-  std::ofstream(path) << "%YAML:1.0\n---\nimage_width: 640\nimage_height: 480\n"
-                         "camera_matrix: !!opencv-matrix\n   rows: 3\n   cols: 3\n   dt: d\n"
-                         "   data: [ 560., 0., 319.5, 0., 560., 239.5, 0., 0., 1. ]\n"
-                         "distortion_coefficients: !!opencv-matrix\n   rows: 5\n   cols: 1\n"
-                         "   dt: d\n   data: [ -0.05, 0.01, 0., 0., 0. ]\n";
-}
-
 // pose --target marker:FAMILY:SIDE: every marker of the family with its pose, the other solution,
 // the ambiguity and the standard deviations; the rendered truth within them. border= gives the
 // same marker as its printed side.
 TEST_F(CliTest, PoseOfEveryMarkerOfAFamilyMatchesTheRenderedTruth) {
   const fs::path scene = fs::path(WAYMARK_SOURCE_DIR) / "examples/scenes/markers_desk.yaml";
   ASSERT_EQ(run("render " + scene.string() + " -o " + (dir_ / "desk").string()).exit_code, 0);
-  write_desk_camera(dir_ / "camera.yml");
+  const std::string camera =
+      (fs::path(WAYMARK_SOURCE_DIR) / "examples/scenes/markers_desk_camera.yml").string();
   nlohmann::json truth;
   std::ifstream(dir_ / "desk" / "ground_truth.json") >> truth;
   struct Case {
@@ -318,9 +310,8 @@ TEST_F(CliTest, PoseOfEveryMarkerOfAFamilyMatchesTheRenderedTruth) {
   for (const Case& c : {Case{"marker:apriltag_36h11:80mm", "tag36h11_7"},
                         Case{"marker:aruco_6x6_250:printed=60mm", "aruco6x6_42"},
                         Case{"marker:apriltag_41h12:border=50mm", "tag41h12_100"}}) {
-    const CliRun r =
-        run("pose --camera " + (dir_ / "camera.yml").string() + " --target " + c.target +
-            " --annotate " + (dir_ / "ann").string() + " " + (dir_ / "desk").string());
+    const CliRun r = run("pose --camera " + camera + " --target " + c.target + " --annotate " +
+                         (dir_ / "ann").string() + " " + (dir_ / "desk").string());
     ASSERT_EQ(r.exit_code, 0) << r.err;
     const auto lines = json_lines(r.out);
     ASSERT_EQ(lines.size(), 2u);
@@ -354,8 +345,8 @@ TEST_F(CliTest, PoseOfEveryMarkerOfAFamilyMatchesTheRenderedTruth) {
     EXPECT_TRUE(fs::exists(dir_ / "ann" / "frame_0001.png"));
   }
   // CSV: the detection columns, then the pose's, one row per marker and frame.
-  const CliRun csv = run("pose --csv --camera " + (dir_ / "camera.yml").string() +
-                         " --target marker:apriltag_36h11:80mm " + (dir_ / "desk").string());
+  const CliRun csv = run("pose --csv --camera " + camera + " --target marker:apriltag_36h11:80mm " +
+                         (dir_ / "desk").string());
   ASSERT_EQ(csv.exit_code, 0) << csv.err;
   EXPECT_EQ(std::count(csv.out.begin(), csv.out.end(), '\n'), 1 + 2);
   EXPECT_EQ(csv.out.rfind("frame,source,time_s,detected,detect_ms,solve_ms,family,id,hamming,"
