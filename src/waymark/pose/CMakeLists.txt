@@ -7,4 +7,5 @@ if(WAYMARK_BUILD_TESTS)
   waymark_add_test(pose marker_pose_test.cc)
   # End to end on the shared synthetic generator (tests may use any module).
   waymark_add_test(pose checkerboard_round_trip_test.cc DEPENDS waymark_sim waymark_boards)
+  waymark_add_test(pose marker_round_trip_test.cc DEPENDS waymark_sim waymark_detect)
 endif()
