@@ -30,15 +30,20 @@ struct MarkerPoseOptions {
   // Per-coordinate corner noise, pixels, used for the covariance and the ambiguity test. The
   // default is twice waymark's detector's per-coordinate corner error under varied rendered
   // conditions (0.068 px RMS distance, 0.048 px per coordinate; bench/README.md), which leaves
-  // room for what renders lack (lens-model error, real blur). Give the measured value when it is
-  // known (e.g. from check-calibration's residuals). > 0, default 0.1.
+  // room for what renders lack (lens-model error, real blur). Measured with it
+  // (marker_round_trip_test.cc): the truth within the covariance's 95 % bound for 97.4 % of the
+  // unflagged markers under varied rendered conditions, 100 % on clean renders, whose corners are
+  // better. Give the measured value when it is known (e.g. from check-calibration's residuals).
+  // > 0, default 0.1.
   double corner_sigma_px = 0.1;
   // true (default): the sigma used is max(corner_sigma_px, the fit's own residual estimate
   // sqrt(SSR / (8 - 6))), so a detection worse than expected (blur, a corner pulled by an
   // occluder) widens the covariance, while a lucky small residual never narrows it: with only
   // 2 residual degrees of freedom the residual estimate alone is below half the true sigma in
-  // one fit of 9 and gives an overconfident covariance. false: corner_sigma_px exactly, for a
-  // caller who knows the noise.
+  // 22 % of fits (P(chi2_2 < 1/2)), and the truth falls within the 95 % bound in only 62-66 %
+  // of trials (marker_pose_test.cc, ResidualsAloneAreOverconfident); with the floor at the true
+  // sigma, 95.9-96.4 %. false: corner_sigma_px exactly, for a caller who knows the noise (94.0 to
+  // 95.5 % at 0.05 and 0.2 px).
   bool sigma_from_residuals = true;
   // The ambiguity test: the image cannot tell the two solutions apart when the alternative's
   // sum of squared corner residuals exceeds the best's by less than this many sigma^2 (the sigma
@@ -70,8 +75,8 @@ struct MarkerPose {
   double ambiguity_ratio = 1;  // best / alternative RMS, in [0, 1]; near 1: indistinguishable
   bool ambiguous = false;      // see MarkerPoseOptions::ambiguity_min_chi2
   double corner_sigma_px = 0;  // the sigma the covariance and the test used
-  PoseCovariance covariance;   // of best, pose_covariance.h's parameterisation
-  PoseSigma sigma;             // the covariance as standard deviations, mm and degrees
+  PoseCovariance covariance = PoseCovariance::Zero();  // of best, pose_covariance.h's order
+  PoseSigma sigma;  // the covariance as standard deviations, mm and degrees
 };
 
 // corners_px: the printed square's corners TL, TR, BR, BL as printed, distorted pixels; side_m:

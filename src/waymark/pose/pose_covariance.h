@@ -40,9 +40,10 @@ PoseVector pose_error(const Rigid3& estimate, const Rigid3& truth);
 
 // Standard deviations a person reads, from a covariance in the parameterisation above.
 struct PoseSigma {
-  Eigen::Vector3d translation_mm;  // along the camera's x, y, z
-  double along_ray_mm = 0;         // along the line of sight to the target's origin
-  Eigen::Vector3d rotation_deg;    // about the camera's x, y, z (through the target's origin)
+  Eigen::Vector3d translation_mm = Eigen::Vector3d::Zero();  // along the camera's x, y, z
+  double along_ray_mm = 0;  // along the line of sight to the target's origin
+  // About the camera's x, y, z axes through the target's origin.
+  Eigen::Vector3d rotation_deg = Eigen::Vector3d::Zero();
 };
 PoseSigma pose_sigma(const PoseCovariance& covariance, const Rigid3& camera_from_target);
 
