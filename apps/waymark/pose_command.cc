@@ -33,6 +33,7 @@ struct PoseArgs {
   bool smooth = false;
   bool full_precision = false;
   std::string annotate_dir;
+  double corner_sigma_px = MarkerPoseOptions{}.corner_sigma_px;
 };
 
 void run_marker_poses(const PoseArgs& args) {
@@ -40,6 +41,7 @@ void run_marker_poses(const PoseArgs& args) {
     throw InvalidArgument("--smooth filters a checkerboard's pose; it does not take markers yet");
   }
   MarkerPoseTarget target{parse_marker_family_spec(args.target), load_camera(args.camera_file), {}};
+  target.options.corner_sigma_px = args.corner_sigma_px;
   MarkerRunOptions options;
   options.detector.families = {std::string(target.markers.family->name())};
   options.pose = std::move(target);
@@ -81,23 +83,33 @@ void add_pose_command(CLI::App& app) {
   cmd->add_flag("--smooth", args->smooth,
                 "checkerboards: filter the pose over time (removes jitter, follows motion; "
                 "resets when lost)");
+  const CLI::Option* corner_sigma =
+      cmd->add_option("--corner-sigma", args->corner_sigma_px,
+                      "markers: corner noise in pixels per coordinate that sigma_mm, sigma_deg and "
+                      "ambiguous assume, when the fit's residual is not larger (e.g. 0.3 for "
+                      "blurred or compressed video)")
+          ->check(CLI::PositiveNumber)
+          ->capture_default_str();
   cmd->add_option("--annotate", args->annotate_dir,
                   "write each frame with corners and the pose drawn into this folder (a board's "
                   "axes and centre; each marker's axes and a cube on its face), named after its "
                   "source: left01.jpg -> left01.png, a video's frame 17 -> <video>_0017.png");
-  cmd->callback([args] {
+  cmd->callback([args, corner_sigma] {
     if (std::string_view(args->target).starts_with(kMarkerPrefix)) {
       run_marker_poses(*args);
-    } else {
-      run_board_pose(*args);
+      return;
     }
+    if (corner_sigma->count() > 0) {
+      throw InvalidArgument("--corner-sigma is for marker targets (marker:FAMILY:SIDE)");
+    }
+    run_board_pose(*args);
   });
   cmd->footer(
       std::string("A marker's pose comes with the other solution of the planar ambiguity\n"
                   "(\"alternative\") and \"ambiguous\" when the image cannot tell the two apart\n"
                   "(small, far or nearly frontal markers): then use it only with other evidence.\n"
-                  "sigma_mm and sigma_deg assume corners good to 0.1 px or to the fit's residual,\n"
-                  "whichever is larger.\n") +
+                  "sigma_mm and sigma_deg assume corners good to --corner-sigma or to the fit's\n"
+                  "residual, whichever is larger.\n") +
       kMarkerSizeHelp + "\n" + kLengthHelp + "\n" + kExitCodesHelp + "\n");
 }
 

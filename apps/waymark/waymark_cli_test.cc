@@ -354,6 +354,16 @@ TEST_F(CliTest, PoseOfEveryMarkerOfAFamilyMatchesTheRenderedTruth) {
                           0),
             0u);
   EXPECT_NE(csv.out.find(",ambiguous,ambiguity_ratio,sigma_x_mm,"), std::string::npos);
+
+  // --corner-sigma: the standard deviations scale with the corner noise assumed (these corners'
+  // own residual is far below both).
+  const auto sigma_z_mm = [&](const std::string& option) {
+    const CliRun r = run("pose " + option + " --camera " + camera +
+                         " --target marker:apriltag_36h11:80mm " + (dir_ / "desk").string());
+    EXPECT_EQ(r.exit_code, 0) << r.err;
+    return json_lines(r.out).at(0)["markers"].at(0)["sigma_mm"][2].get<double>();
+  };
+  EXPECT_NEAR(sigma_z_mm("--corner-sigma 0.3"), 3 * sigma_z_mm(""), 0.01);
 }
 
 // A marker target the pose cannot use: "error: " naming the spec and what is wrong, exit 2,
@@ -374,6 +384,9 @@ TEST_F(CliTest, BadMarkerTargetsAreUsageErrors) {
            Case{"pose --target marker:apriltag_41h12:side=50mm", "neither printed= nor border="},
            Case{"pose --smooth --target marker:apriltag_36h11:80mm",
                 "--smooth filters a checkerboard's pose"},
+           Case{"pose --corner-sigma 0 --target marker:apriltag_36h11:80mm", "--corner-sigma"},
+           Case{"pose --corner-sigma 0.2 --target checkerboard:9x6:25mm",
+                "--corner-sigma is for marker targets"},
        }) {
     const CliRun r = run(c.args + camera_and_photo);
     EXPECT_EQ(r.exit_code, 2) << c.args << "\n" << r.err;
