@@ -106,6 +106,7 @@ struct SideBuffers {
   std::vector<double> small_lights;
   std::vector<Eigen::Vector2d> points;
   std::vector<double> residuals;
+  std::vector<double> far_offsets;  // edge offsets beyond the pass's limit
   std::vector<Eigen::Vector2d> inliers;
   std::vector<double> sorted;  // upper_median()'s scratch
 };
@@ -181,7 +182,12 @@ struct SideQuery {
   double cell_px = 0;        // the border cell's depth across the side
   double max_offset_px = 0;  // how far the side may be off
   bool allow_peak = true;    // whether a blurred side may use the peak estimator
+  bool may_recentre = true;  // whether a final pass may measure again about a shifted line
 };
+
+// A final pass whose profiles agree on a line up to this far beyond kFinalPassOffsetPx is measured
+// again about that line (measure_side).
+constexpr double kMaxRecentrePx = 1.5;
 
 // The side's frame: profiles start at a + t * along and run dark to light along to_light
 // (outward for a dark square, inward for a light one).
@@ -285,13 +291,18 @@ class EdgePoints {
     if (estimator_ == Estimator::kArea) window_ends();
     const int n = static_cast<int>(buffers_.profiles.size());
     buffers_.points.clear();
+    buffers_.far_offsets.clear();
     for (int i = 0; i < n; ++i) {
       const int lo = std::max(0, std::min(i - kLevelWindow / 2, n - kLevelWindow));
       const int hi = std::min(n, lo + kLevelWindow);
       const std::optional<double> offset = profile_offset(i, lo, hi);
+      if (!offset) continue;
       // The edge of an occluder within the border cell lies off the side's line; the quad is
       // already known to about max_offset_px.
-      if (!offset || std::abs(*offset) > limit_px_) continue;
+      if (std::abs(*offset) > limit_px_) {
+        buffers_.far_offsets.push_back(*offset);
+        continue;
+      }
       buffers_.points.push_back(buffers_.profiles[static_cast<std::size_t>(i)].base +
                                 *offset * frame_.to_light);
     }
@@ -454,7 +465,23 @@ MeasuredSide measure_side(const cv::Mat& gray, const SideQuery& query) {
   if (!edge) return {};
   EdgePoints points(image, query, frame, *edge, buffers);
   points.measure();
-  return MeasuredSide{fit_side_line(buffers, min_profiles), points.estimator() == Estimator::kPeak};
+  MeasuredSide side{fit_side_line(buffers, min_profiles), points.estimator() == Estimator::kPeak};
+  // A final pass's short window can place a side up to a pixel from where the first pass's long
+  // profiles put it: beyond a margin of paper narrower than a cell (a tag near the edge of a box
+  // face, bench/markers' cubes) the next face pulls the long profiles. When the profiles agree on
+  // such a line, the side is measured once more about it.
+  if (!side.line && query.may_recentre && query.max_offset_px <= kFinalPassOffsetPx &&
+      static_cast<int>(buffers.far_offsets.size()) >= min_profiles) {
+    const double shift_px = upper_median(buffers.far_offsets, buffers.sorted);
+    if (std::abs(shift_px) <= kMaxRecentrePx) {
+      SideQuery shifted = query;
+      shifted.a += shift_px * frame.to_light;
+      shifted.b += shift_px * frame.to_light;
+      shifted.may_recentre = false;
+      return measure_side(gray, shifted);
+    }
+  }
+  return side;
 }
 
 std::optional<Quad> refine_once(const cv::Mat& gray, const Quad& quad, bool dark_inside,
@@ -472,7 +499,7 @@ std::optional<Quad> refine_once(const cv::Mat& gray, const Quad& quad, bool dark
                                    std::abs(side_line.signed_distance(quad[(k + 3) % 4])));
     const double cell_px = depth_px / border_cells;
     const int reach_px = std::min(5, static_cast<int>(0.75 * cell_px));
-    SideQuery query{a, b, dark_inside, std::max(1, reach_px), cell_px, max_offset_px, true};
+    SideQuery query{a, b, dark_inside, std::max(1, reach_px), cell_px, max_offset_px, true, true};
     MeasuredSide side = measure_side(gray, query);
     // A blurred side too faint or too thin for the peak estimate may still give the area one.
     if (!side.line && side.blurred) {
