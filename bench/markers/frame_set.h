@@ -19,7 +19,7 @@
 
 #include "charuco_photos.h"
 
-#include "method.h"
+#include "marker_method.h"
 
 #include "natural_photos.h"
 

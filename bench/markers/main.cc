@@ -18,7 +18,7 @@
 #include "buckets.h"
 #include "frame_set.h"
 #include "harness_main.h"
-#include "method.h"
+#include "marker_method.h"
 #include "report.h"
 #include "runner.h"
 

@@ -6,7 +6,7 @@
 #include <vector>
 
 #include "frame_set.h"
-#include "method.h"
+#include "marker_method.h"
 #include "scoring.h"
 
 namespace waymark::bench {

@@ -10,7 +10,7 @@
 #include <Eigen/Core>
 
 #include "frame_set.h"
-#include "method.h"
+#include "marker_method.h"
 
 namespace waymark::bench {
 

@@ -12,7 +12,7 @@
 
 #include <opencv2/aruco.hpp>
 
-#include "method.h"
+#include "marker_method.h"
 
 namespace waymark::bench {
 namespace {

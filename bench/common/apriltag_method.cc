@@ -30,7 +30,7 @@
 #include <apriltag/tagStandard41h12.h>
 #include <apriltag/tagStandard52h13.h>
 
-#include "method.h"
+#include "apriltag_detector.h"
 
 namespace waymark::bench {
 namespace {
@@ -56,49 +56,50 @@ const std::map<std::string, FamilyFunctions>& apriltag_families() {
   return families;
 }
 
-// One libapriltag detector for one family; the peer's own way to read several families would
-// be one detector with all of them, but the harness measures one pass per family (summed) for
-// every peer alike.
-class AprilTagDetector {
- public:
-  AprilTagDetector(const std::string& family, double quad_decimate)
-      : name_(family), functions_(apriltag_families().at(family)) {
-    family_ = functions_.create();
-    detector_ = apriltag_detector_create();
-    detector_->nthreads = 1;
-    detector_->quad_decimate = static_cast<float>(quad_decimate);
-    apriltag_detector_add_family_bits(detector_, family_, functions_.bits_corrected);
-  }
-  ~AprilTagDetector() {
-    apriltag_detector_destroy(detector_);
-    functions_.destroy(family_);
-  }
-  AprilTagDetector(const AprilTagDetector&) = delete;
-  AprilTagDetector& operator=(const AprilTagDetector&) = delete;
-
-  void detect(const cv::Mat& gray, std::vector<Detection>& out) const {
-    image_u8_t image{gray.cols, gray.rows, static_cast<int32_t>(gray.step[0]),
-                     const_cast<std::uint8_t*>(gray.ptr<std::uint8_t>(0))};
-    zarray_t* detections = apriltag_detector_detect(detector_, &image);
-    for (int i = 0; i < zarray_size(detections); ++i) {
-      apriltag_detection_t* d = nullptr;
-      zarray_get(detections, i, &d);
-      std::array<Eigen::Vector2d, 4> p;
-      for (int k = 0; k < 4; ++k) p[k] = Eigen::Vector2d(d->p[k][0], d->p[k][1]);
-      out.push_back(
-          {name_, d->id, printed_square_from_border(name_, border_from_apriltag_corners(p))});
-    }
-    apriltag_detections_destroy(detections);
-  }
-
- private:
-  std::string name_;
-  FamilyFunctions functions_;
-  apriltag_family_t* family_ = nullptr;
-  apriltag_detector_t* detector_ = nullptr;
-};
-
 }  // namespace
+
+bool apriltag_reads(const std::string& family) { return apriltag_families().count(family) > 0; }
+
+AprilTagDetector::AprilTagDetector(const std::string& family, double quad_decimate)
+    : name_(family) {
+  const FamilyFunctions& functions = apriltag_families().at(family);
+  destroy_family_ = functions.destroy;
+  family_ = functions.create();
+  detector_ = apriltag_detector_create();
+  detector_->nthreads = 1;
+  detector_->quad_decimate = static_cast<float>(quad_decimate);
+  apriltag_detector_add_family_bits(detector_, family_, functions.bits_corrected);
+}
+
+AprilTagDetector::~AprilTagDetector() {
+  apriltag_detector_destroy(detector_);
+  destroy_family_(family_);
+}
+
+void AprilTagDetector::for_each_detection(
+    const cv::Mat& gray, const std::function<void(apriltag_detection_t&)>& each) const {
+  image_u8_t image{gray.cols, gray.rows, static_cast<int32_t>(gray.step[0]),
+                   const_cast<std::uint8_t*>(gray.ptr<std::uint8_t>(0))};
+  zarray_t* detections = apriltag_detector_detect(detector_, &image);
+  for (int i = 0; i < zarray_size(detections); ++i) {
+    apriltag_detection_t* d = nullptr;
+    zarray_get(detections, i, &d);
+    each(*d);
+  }
+  apriltag_detections_destroy(detections);
+}
+
+void AprilTagDetector::detect(const cv::Mat& gray, std::vector<Detection>& out) const {
+  for_each_detection(gray, [&](const apriltag_detection_t& d) {
+    out.push_back({name_, d.id, printed_square_from_border(name_, border_from_apriltag_corners(d))});
+  });
+}
+
+Quad border_from_apriltag_corners(const apriltag_detection_t& d) {
+  std::array<Eigen::Vector2d, 4> p;
+  for (int k = 0; k < 4; ++k) p[k] = Eigen::Vector2d(d.p[k][0], d.p[k][1]);
+  return border_from_apriltag_corners(p);
+}
 
 Quad border_from_apriltag_corners(const std::array<Eigen::Vector2d, 4>& p) {
   const Eigen::Vector2d half_pixel(0.5, 0.5);
@@ -114,7 +115,7 @@ Method apriltag_method(double quad_decimate) {
                     (quad_decimate == 1 ? " (full resolution)" : "") +
                     ", refine_edges 1, decode_sharpening 0.25 (defaults), 2 corrected bits (1 for "
                     "48h12, 49h12, 52h13, whose 2-bit tables take GBs), one detector per family";
-  method.reads = [](const std::string& family) { return apriltag_families().count(family) > 0; };
+  method.reads = apriltag_reads;
   method.for_families = [quad_decimate](const std::vector<std::string>& families) {
     std::vector<std::shared_ptr<const AprilTagDetector>> detectors;
     for (const std::string& family : families) {

@@ -10,7 +10,7 @@
 #include <waymark/markers/family.h>
 #include <waymark/markers/marker_geometry.h>
 
-#include "method.h"
+#include "marker_method.h"
 
 namespace waymark::bench {
 

@@ -7,7 +7,7 @@
 #include <waymark/core/image_view.h>
 #include <waymark/detect/marker_detector.h>
 
-#include "method.h"
+#include "marker_method.h"
 
 namespace waymark::bench {
 

@@ -1,6 +1,7 @@
 #pragma once
-// A marker detector under test, wrapped so the harness treats waymark and every peer alike: one
-// grayscale frame in, every marker found out, with its corners in waymark's convention.
+// A marker detector under test, wrapped so the harnesses (bench/markers, bench/pose) treat
+// waymark and every peer alike: one grayscale frame in, every marker found out, with its corners
+// in waymark's convention.
 
 #include <array>
 #include <functional>
