@@ -91,7 +91,8 @@ void AprilTagDetector::for_each_detection(
 
 void AprilTagDetector::detect(const cv::Mat& gray, std::vector<Detection>& out) const {
   for_each_detection(gray, [&](const apriltag_detection_t& d) {
-    out.push_back({name_, d.id, printed_square_from_border(name_, border_from_apriltag_corners(d))});
+    out.push_back(
+        {name_, d.id, printed_square_from_border(name_, border_from_apriltag_corners(d))});
   });
 }
 

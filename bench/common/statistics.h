@@ -10,6 +10,10 @@ namespace waymark::bench {
 
 using waymark::median;  // the reports' medians: the middle value, of an even count the mean of two
 
+// The q-quantile (q in [0, 1]) by linear interpolation between the order statistics (the
+// "type 7" of R and NumPy's default), NaN for no values: the 95th percentile of pose errors.
+double quantile(std::vector<double> values, double q);
+
 // `value` with `digits` decimals, or "-" for NaN (a cell that has no number).
 std::string fixed(double value, int digits);
 

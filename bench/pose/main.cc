@@ -1,0 +1,69 @@
+// waymark_bench_pose: single-marker pose accuracy against AprilTag 3 and OpenCV, the AGV
+// set-up's inter-marker distances, the planar ambiguity, and what solving costs against
+// detecting, on seeded frames rendered in-process. See bench/README.md ("Marker poses").
+
+#include <iostream>
+#include <thread>
+
+#include <nlohmann/json.hpp>
+#include <opencv2/core.hpp>
+
+#include "harness_main.h"
+#include "sections.h"
+
+namespace waymark::bench {
+
+std::string mode_name(Mode mode) {
+  switch (mode) {
+    case Mode::kSmoke:
+      return "smoke";
+    case Mode::kQuick:
+      return "quick";
+    case Mode::kFull:
+      return "full";
+  }
+  return "full";
+}
+
+namespace {
+
+int run(Mode mode, const HarnessArgs& args) {
+  // Single-threaded: OpenCV on the calling thread; libapriltag and waymark run with 1 thread.
+  cv::setNumThreads(0);
+  std::cout << "# waymark marker pose benchmark\n\nmode " << mode_name(mode) << ", seed "
+            << args.seed << ", single-threaded\n\n";
+  const double load_at_start = load_average();
+  std::cout << "load average at start: " << load_at_start << " ("
+            << std::thread::hardware_concurrency() << " cores)\n\n";
+  nlohmann::json json;
+  json["seed"] = args.seed;
+  json["mode"] = mode_name(mode);
+  json["repeats"] = args.repeats;
+  json["load_average_start"] = load_at_start;
+  json["cells"] = run_accuracy(mode, args.seed, std::cout);
+  json["agv"] = run_agv(mode, args.seed, std::cout);
+  json["ambiguity"] = run_ambiguity(mode, args.seed, std::cout);
+  json["speed"] = run_speed(mode, args.seed, args.repeats, std::cout);
+  const double load_at_end = load_average();
+  json["load_average_end"] = load_at_end;
+  std::cout << "load average at end: " << load_at_end << "\n";
+  write_json_report(args.json_path, json);
+  std::cout << "JSON written to " << args.json_path << "\n";
+  return 0;
+}
+
+}  // namespace
+}  // namespace waymark::bench
+
+int main(int argc, char** argv) {
+  const waymark::bench::HarnessDescription description{
+      "waymark marker pose benchmark: accuracy against AprilTag 3 and OpenCV, the AGV set-up, "
+      "ambiguity and solve/detect time",
+      "bench_pose.json", "640x480 only and fewer frames, for iterating", 5};
+  return waymark::bench::harness_main(argc, argv, description, [](const auto& args) {
+    const waymark::bench::Mode mode = args.smoke   ? waymark::bench::Mode::kSmoke
+                                      : args.quick ? waymark::bench::Mode::kQuick
+                                                   : waymark::bench::Mode::kFull;
+    return waymark::bench::run(mode, args);
+  });
+}

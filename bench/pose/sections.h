@@ -1,0 +1,34 @@
+#pragma once
+// The benchmark's four sections (bench/README.md, "Marker poses"). Each renders its own seeded
+// frames in-process, runs the methods on them, prints its Markdown to `out` and returns its JSON.
+
+#include <cstdint>
+#include <ostream>
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+namespace waymark::bench {
+
+enum class Mode { kSmoke, kQuick, kFull };
+std::string mode_name(Mode mode);
+
+// A frame's seed: sections, cells and frames never share one (random_marker_view's views from
+// nearby seeds are independent).
+inline std::uint64_t frame_seed(std::uint64_t seed, int section, int cell, int frame) {
+  return seed + 10'000'000ull * static_cast<std::uint64_t>(section) +
+         10'000ull * static_cast<std::uint64_t>(cell) + static_cast<std::uint64_t>(frame);
+}
+
+// 1. Single markers over distance, tilt, noise and blur buckets: pose errors per method.
+// Returns the cells (one per resolution, family, bucket and method).
+nlohmann::json run_accuracy(Mode mode, std::uint64_t seed, std::ostream& out);
+// 2. The AGV set-up: six 50 mm markers on an A4 sheet, the 15 inter-marker distances.
+nlohmann::json run_agv(Mode mode, std::uint64_t seed, std::ostream& out);
+// 3. Small, far, nearly frontal markers: how often each method picks the wrong solution, and
+// waymark's ambiguous flag.
+nlohmann::json run_ambiguity(Mode mode, std::uint64_t seed, std::ostream& out);
+// 4. Solving every marker's pose of a frame against detecting the frame (waymark).
+nlohmann::json run_speed(Mode mode, std::uint64_t seed, int repeats, std::ostream& out);
+
+}  // namespace waymark::bench

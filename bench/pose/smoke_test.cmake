@@ -1,0 +1,39 @@
+# Runs waymark_bench_pose --smoke and checks its JSON (invoked by ctest with -DBENCH=...
+# -DJSON=...; see CMakeLists.txt).
+include(${CMAKE_CURRENT_LIST_DIR}/../common/run_harness_smoke.cmake)
+# Accuracy: 2 buckets x (4 methods on apriltag_36h11 + 2 on aruco_6x6_250).
+if(NOT cell_count EQUAL 12)
+  message(FATAL_ERROR "expected 12 accuracy cells, got ${cell_count}")
+endif()
+foreach(i RANGE ${last})
+  string(JSON method GET "${json}" cells ${i} method)
+  string(JSON bucket GET "${json}" cells ${i} bucket)
+  string(JSON family GET "${json}" cells ${i} family)
+  if(bucket STREQUAL "clean")
+    string(JSON found GET "${json}" cells ${i} found)
+    string(JSON markers GET "${json}" cells ${i} markers)
+    if(NOT found EQUAL markers)
+      message(FATAL_ERROR "${method} on ${family} clean: found ${found} of ${markers}")
+    endif()
+    # Clean renders of 60-120 px: every method's pose within 5 degrees and 3 % of the distance
+    # (OpenCV's unrefined corners give about 1 degree and 1 %); a wrong tag frame or corner order
+    # gives 90 to 180 degrees.
+    string(JSON rotation GET "${json}" cells ${i} rotation_median_deg)
+    string(JSON translation GET "${json}" cells ${i} translation_median_pct)
+    if(rotation GREATER 5 OR translation GREATER 3)
+      message(FATAL_ERROR "${method} on ${family} clean: rotation ${rotation} deg, translation "
+                          "${translation} % of the distance: is its pose converted right "
+                          "(pose_method.cc)?")
+    endif()
+  endif()
+endforeach()
+foreach(section agv ambiguity)
+  string(JSON count LENGTH "${json}" ${section})
+  if(NOT count EQUAL 4)
+    message(FATAL_ERROR "expected 4 ${section} cells (one per method), got ${count}")
+  endif()
+endforeach()
+string(JSON ratio TYPE "${json}" speed ratio_solve_to_detect_median)
+if(NOT ratio STREQUAL "NUMBER")
+  message(FATAL_ERROR "no solve/detect ratio in the speed section")
+endif()
