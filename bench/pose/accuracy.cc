@@ -116,10 +116,11 @@ std::string ratio(double waymark, double best_peer) {
 
 nlohmann::json run_accuracy(Mode mode, std::uint64_t seed, std::ostream& out) {
   const std::vector<PoseMethod> methods = {waymark_pose_method(), apriltag_pose_method(),
-                                           apriltag_ippe_method(), opencv_ippe_method()};
+                                           apriltag_ippe_method(), opencv_ippe_method(false),
+                                           opencv_ippe_method(true)};
   std::vector<Resolution> resolutions = {{640, 480}};
   if (mode == Mode::kFull) resolutions.push_back({1280, 720});
-  const int frames = mode == Mode::kFull ? 40 : mode == Mode::kQuick ? 12 : 2;
+  const int frames = mode == Mode::kFull ? 80 : mode == Mode::kQuick ? 12 : 2;
   std::vector<AccuracyBucket> used = buckets();
   if (mode == Mode::kSmoke) used.resize(2);
 

@@ -100,7 +100,8 @@ double mean(const std::vector<double>& v) {
 
 nlohmann::json run_agv(Mode mode, std::uint64_t seed, std::ostream& out) {
   const std::vector<PoseMethod> methods = {waymark_pose_method(), apriltag_ippe_method(),
-                                           apriltag_pose_method(), opencv_ippe_method()};
+                                           apriltag_pose_method(), opencv_ippe_method(false),
+                                           opencv_ippe_method(true)};
   std::vector<std::pair<int, int>> resolutions = {{640, 480}};
   if (mode != Mode::kSmoke) resolutions.push_back({3264, 1840});
   std::vector<double> tilts = {0, 17, 20, 30};

@@ -146,10 +146,11 @@ PoseMethod apriltag_ippe_method() {
                  "cv::solvePnP SOLVEPNP_IPPE_SQUARE");
 }
 
-PoseMethod opencv_ippe_method() {
-  return ippe_on(opencv_method(false), "opencv_ippe",
-                 "cv::aruco::detectMarkers (DetectorParameters::create(), no corner refinement) + "
-                 "cv::solvePnP SOLVEPNP_IPPE_SQUARE on its corners");
+PoseMethod opencv_ippe_method(bool subpix) {
+  return ippe_on(opencv_method(subpix), subpix ? "opencv_subpix_ippe" : "opencv_ippe",
+                 std::string("cv::aruco::detectMarkers (DetectorParameters::create()") +
+                     (subpix ? " with CORNER_REFINE_SUBPIX" : ", no corner refinement") +
+                     ") + cv::solvePnP SOLVEPNP_IPPE_SQUARE on its corners");
 }
 
 }  // namespace waymark::bench

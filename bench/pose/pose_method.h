@@ -41,7 +41,8 @@ PoseMethod waymark_pose_method();
 PoseMethod apriltag_pose_method();
 // libapriltag 3.3's corners (as above) and cv::solvePnP SOLVEPNP_IPPE_SQUARE on them.
 PoseMethod apriltag_ippe_method();
-// cv::aruco::detectMarkers at its defaults and cv::solvePnP SOLVEPNP_IPPE_SQUARE on its corners.
-PoseMethod opencv_ippe_method();
+// cv::aruco::detectMarkers at its defaults (or with CORNER_REFINE_SUBPIX, its most accurate
+// corners) and cv::solvePnP SOLVEPNP_IPPE_SQUARE on its corners.
+PoseMethod opencv_ippe_method(bool subpix);
 
 }  // namespace waymark::bench

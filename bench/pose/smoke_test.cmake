@@ -1,9 +1,9 @@
 # Runs waymark_bench_pose --smoke and checks its JSON (invoked by ctest with -DBENCH=...
 # -DJSON=...; see CMakeLists.txt).
 include(${CMAKE_CURRENT_LIST_DIR}/../common/run_harness_smoke.cmake)
-# Accuracy: 2 buckets x (4 methods on apriltag_36h11 + 2 on aruco_6x6_250).
-if(NOT cell_count EQUAL 12)
-  message(FATAL_ERROR "expected 12 accuracy cells, got ${cell_count}")
+# Accuracy: 2 buckets x (5 methods on apriltag_36h11 + 3 on aruco_6x6_250).
+if(NOT cell_count EQUAL 16)
+  message(FATAL_ERROR "expected 16 accuracy cells, got ${cell_count}")
 endif()
 foreach(i RANGE ${last})
   string(JSON method GET "${json}" cells ${i} method)
@@ -29,8 +29,8 @@ foreach(i RANGE ${last})
 endforeach()
 foreach(section agv ambiguity)
   string(JSON count LENGTH "${json}" ${section})
-  if(NOT count EQUAL 4)
-    message(FATAL_ERROR "expected 4 ${section} cells (one per method), got ${count}")
+  if(NOT count EQUAL 5)
+    message(FATAL_ERROR "expected 5 ${section} cells (one per method), got ${count}")
   endif()
 endforeach()
 string(JSON ratio TYPE "${json}" speed ratio_solve_to_detect_median)
