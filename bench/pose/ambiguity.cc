@@ -56,8 +56,8 @@ nlohmann::json run_ambiguity(Mode mode, std::uint64_t seed, std::ostream& out) {
       << " deg, noise 2 grey levels, texture background. `wrong`: rotation error over " << kWrongDeg
       << " deg; `flipped`: wrong with the marker normal nearer the truth's normal mirrored about "
          "the line of sight than the truth's own (the other solution of the pair). For waymark, "
-         "`ambiguous`: MarkerPose::ambiguous set (default options), over all its markers and "
-         "over its flipped ones.\n\n"
+         "`ambiguous`: MarkerPose::ambiguous set (default options), over all its markers, "
+         "its wrong ones and its flipped ones.\n\n"
       << "| method | found | wrong | flipped | rot median deg | ambiguous (all) | ambiguous when "
          "wrong | ambiguous when flipped |\n"
       << "| --- | --- | --- | --- | --- | --- | --- | --- |\n";
