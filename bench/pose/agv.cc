@@ -25,13 +25,16 @@ namespace {
 
 constexpr double kSideM = 0.05;
 constexpr double kDistanceM = 0.42;
-constexpr double kHorizontalFovDeg = 62;
+// Wide enough that every marker's quiet zone stays in view at 16:9 (3264x1840) with the shifts
+// and turns below: with 62 degrees and turns up to 10 degrees a first run cut a bottom marker's
+// quiet zone at the image edge.
+constexpr double kHorizontalFovDeg = 66;
 const char* const kFamily = "apriltag_36h11";
 
 // Marker i's centre on the sheet (sheet frame: x along the long side, y up, z out of the face).
 Eigen::Vector3d marker_on_sheet(int i) { return {0.1175 * (i % 3 - 1), i < 3 ? 0.075 : -0.075, 0}; }
 
-// The sheet 0.42 m away on the optical axis, shifted up to 15 mm across it, turned up to 10
+// The sheet 0.42 m away on the optical axis, shifted up to 10 mm across it, turned up to 5
 // degrees in its plane and tilted about its long axis (or, on a third of the frames, its short
 // axis) by `tilt_deg` either way; the sheet's paper as a light uniform background around the
 // markers' white quiet zones, sensor noise 2 grey levels.
@@ -45,9 +48,9 @@ Scene agv_scene(const Camera& camera, double tilt_deg, std::uint64_t seed) {
   const Eigen::Quaterniond camera_from_sheet_rotation =
       Eigen::Quaterniond(Eigen::AngleAxisd(std::numbers::pi, Eigen::Vector3d::UnitX())) *
       Eigen::Quaterniond(Eigen::AngleAxisd(sign * tilt_deg * deg, tilt_axis)) *
-      Eigen::Quaterniond(Eigen::AngleAxisd(10 * deg * unit(rng), Eigen::Vector3d::UnitZ()));
+      Eigen::Quaterniond(Eigen::AngleAxisd(5 * deg * unit(rng), Eigen::Vector3d::UnitZ()));
   const Rigid3 camera_from_sheet(camera_from_sheet_rotation,
-                                 {0.015 * unit(rng), 0.015 * unit(rng), kDistanceM});
+                                 {0.010 * unit(rng), 0.010 * unit(rng), kDistanceM});
   Scene scene;
   scene.camera = camera;
   const MarkerFamily& family = marker_family(kFamily);
@@ -112,7 +115,7 @@ nlohmann::json run_agv(Mode mode, std::uint64_t seed, std::ostream& out) {
       << "Six " << kFamily << " markers of 50 mm (ids 0-5; 2 rows x 3 columns, centres 117.5 mm "
       << "apart along the long side, 150 mm along the short side) on one plane " << kDistanceM
       << " m from the camera (" << kHorizontalFovDeg
-      << " degree horizontal field of view, no distortion), shifted up to 15 mm, turned up to 10 "
+      << " degree horizontal field of view, no distortion), shifted up to 10 mm, turned up to 5 "
          "degrees in the plane, tilted by the given angle either way about the sheet's long axis "
          "(a third of the frames: its short axis); paper grey 235 around the quiet zones, noise "
          "2 grey levels; "
