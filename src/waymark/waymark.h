@@ -20,6 +20,7 @@
 #include <waymark/io/frame_source.h>
 #include <waymark/io/overlay.h>
 #include <waymark/io/result_writer.h>
+#include <waymark/io/yaml_fields.h>
 
 #include <waymark/markers/code_lookup.h>
 #include <waymark/markers/family.h>

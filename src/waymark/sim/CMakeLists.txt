@@ -8,7 +8,6 @@ waymark_add_module(sim
     internal/ray_grid.cc
     internal/view_geometry.cc
     internal/view_randomness.cc
-    internal/yaml_fields.cc
     renderer.cc
     scene.cc
     scene_file.cc

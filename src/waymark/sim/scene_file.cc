@@ -13,15 +13,13 @@
 #include <waymark/core/error.h>
 #include <waymark/core/image_view.h>
 #include <waymark/io/atomic_file.h>
+#include <waymark/io/yaml_fields.h>
 #include <waymark/sim/ground_truth_json.h>
-#include <waymark/sim/internal/yaml_fields.h>
 #include <waymark/sim/renderer.h>
 #include <waymark/sim/target_print_from_spec.h>
 
 namespace waymark {
 namespace {
-
-using sim_internal::YamlFields;
 
 // Runs `make`, turning the library's InvalidArgument (a bad value) into a FormatError that
 // points at the line of `node`.

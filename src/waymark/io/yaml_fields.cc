@@ -1,10 +1,10 @@
-#include <waymark/sim/internal/yaml_fields.h>
+#include <waymark/io/yaml_fields.h>
 
 #include <cmath>
 
 #include <waymark/core/error.h>
 
-namespace waymark::sim_internal {
+namespace waymark {
 namespace {
 
 std::string join(std::initializer_list<std::string_view> names) {
@@ -80,4 +80,4 @@ Eigen::Vector3d YamlFields::vector3(const YAML::Node& node, const std::string& f
           number(node[2], field + "[2]")};
 }
 
-}  // namespace waymark::sim_internal
+}  // namespace waymark

@@ -1,7 +1,9 @@
 #pragma once
 // Strict reading of hand-written YAML: every map is checked for unknown keys, every required
 // field must be there, every value must have the expected type, and each failure is a
-// FormatError of the form "FILE:LINE: FIELD: what is wrong; what to do".
+// FormatError of the form "FILE:LINE: FIELD: what is wrong; what to do". Every YAML file
+// waymark defines is read with it: scene files (sim/scene_file.h) and marker maps
+// (maps/marker_map_file.h).
 
 #include <initializer_list>
 #include <string>
@@ -10,7 +12,7 @@
 #include <yaml-cpp/yaml.h>
 #include <Eigen/Core>
 
-namespace waymark::sim_internal {
+namespace waymark {
 
 class YamlFields {
  public:
@@ -40,4 +42,4 @@ class YamlFields {
   std::string file_;
 };
 
-}  // namespace waymark::sim_internal
+}  // namespace waymark
