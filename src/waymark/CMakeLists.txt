@@ -12,6 +12,7 @@ add_subdirectory(print)
 add_subdirectory(sim)
 add_subdirectory(pose)
 add_subdirectory(calib)
+add_subdirectory(maps)
 add_subdirectory(localize)
 
 # The umbrella target users link: find_package(waymark) gives waymark::waymark.
@@ -20,7 +21,7 @@ add_library(waymark::waymark ALIAS waymark_all)
 set_target_properties(waymark_all PROPERTIES EXPORT_NAME waymark)
 target_link_libraries(waymark_all INTERFACE waymark_core waymark_io waymark_markers waymark_detect
                                             waymark_boards waymark_print waymark_sim waymark_pose
-                                            waymark_calib waymark_localize)
+                                            waymark_calib waymark_maps waymark_localize)
 install(TARGETS waymark_all EXPORT waymarkTargets)
 # <waymark/waymark.h>: every module's public headers in one include.
 install(FILES waymark.h DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/waymark)

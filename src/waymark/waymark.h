@@ -70,6 +70,10 @@
 #include <waymark/calib/sharpness.h>
 #include <waymark/calib/view_detection.h>
 
+#include <waymark/maps/map_pose.h>
+#include <waymark/maps/marker_map.h>
+#include <waymark/maps/marker_map_file.h>
+
 #include <waymark/localize/motion_imm.h>
 #include <waymark/localize/pose_filter.h>
 #include <waymark/localize/pose_noise.h>
