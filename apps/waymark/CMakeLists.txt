@@ -10,6 +10,8 @@ add_executable(waymark_cli
   detect_command.cc
   marker_record.cc
   marker_run.cc
+  map_record.cc
+  map_run.cc
   pose_command.cc
   print_command.cc
   render_command.cc)

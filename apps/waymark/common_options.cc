@@ -56,6 +56,11 @@ nlohmann::json as_written(const nlohmann::json& record, bool full_precision) {
   return full_precision ? record : rounded_by_unit(record);
 }
 
+double ms_since(std::chrono::steady_clock::time_point start) {
+  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start)
+      .count();
+}
+
 void add_every_option(CLI::App& cmd, int& every) {
   cmd.add_option("--every", every, "use every N-th frame (thins out a video)")
       ->check(at_least(1))

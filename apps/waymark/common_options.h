@@ -2,6 +2,7 @@
 // What several subcommands share, worded once: the target, camera and input options, and the
 // progress line of the commands that detect over many images.
 
+#include <chrono>
 #include <optional>
 #include <ostream>
 #include <string>
@@ -58,6 +59,9 @@ void require_views_for_cameras(const std::vector<std::string>& inputs, int views
 void add_full_precision_flag(CLI::App& cmd, bool& full_precision);
 // The record as the user asked for it: rounded by unit unless full precision was asked for.
 nlohmann::json as_written(const nlohmann::json& record, bool full_precision);
+
+// Milliseconds since `start`, for a record's detect_ms and solve_ms.
+double ms_since(std::chrono::steady_clock::time_point start);
 
 // --every N (use every N-th frame), shared by the commands that read many frames.
 void add_every_option(CLI::App& cmd, int& every);

@@ -18,11 +18,6 @@
 namespace waymark::cli {
 namespace {
 
-double ms_since(std::chrono::steady_clock::time_point start) {
-  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start)
-      .count();
-}
-
 // Numbered corners (0 = top-left as printed) and the family and id at the marker's centre; with
 // poses, each marker's axes (half a side long) and a cube on its face.
 void write_annotation(AnnotationFolder& folder, const Frame& frame, const MarkerFrameReport& report,

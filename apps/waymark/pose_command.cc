@@ -1,7 +1,9 @@
-// waymark pose --camera FILE --target checkerboard:COLSxROWS:SQUARE | marker:FAMILY:SIDE INPUT...
+// waymark pose --camera FILE --target checkerboard:COLSxROWS:SQUARE | marker:FAMILY:SIDE | MAP.yaml
+//   INPUT...
 // Detects the target and solves its pose in the camera frame in every frame: camera_from_board
 // (--smooth filters it), or camera_from_marker for every marker of the family, with both
-// solutions of the planar ambiguity and the pose's standard deviations.
+// solutions of the planar ambiguity and the pose's standard deviations, or camera_from_map
+// from every visible marker of a marker map (map_run.h).
 
 #include <iostream>
 #include <memory>
@@ -18,12 +20,17 @@
 #include "checkerboard_run.h"
 #include "commands.h"
 #include "common_options.h"
+#include "map_run.h"
 #include "marker_run.h"
 
 namespace waymark::cli {
 namespace {
 
 constexpr std::string_view kMarkerPrefix = "marker:";
+
+bool is_map_file(std::string_view target) {
+  return target.ends_with(".yaml") || target.ends_with(".yml");
+}
 
 struct PoseArgs {
   std::string camera_file;
@@ -52,6 +59,19 @@ void run_marker_poses(const PoseArgs& args) {
   run_markers(*source, options, std::cout);
 }
 
+void run_map_target(const PoseArgs& args) {
+  if (args.smooth) throw InvalidArgument("--smooth filters a checkerboard's pose; not a map's yet");
+  if (args.csv) throw InvalidArgument("--csv is not available for map targets yet; use JSON lines");
+  const MarkerMap map = load_map_target(args.target);
+  MapRunOptions options;
+  options.camera = load_camera(args.camera_file);
+  options.pose.marker.corner_sigma_px = args.corner_sigma_px;
+  options.full_precision = args.full_precision;
+  if (!args.annotate_dir.empty()) options.annotate_dir = args.annotate_dir;
+  const std::unique_ptr<FrameSource> source = open_frame_source(args.inputs, {});
+  run_map_pose(*source, map, options, std::cout);
+}
+
 void run_board_pose(const PoseArgs& args) {
   const Checkerboard board = parse_checkerboard_spec(args.target);
   CheckerboardRunOptions options;
@@ -75,7 +95,8 @@ void add_pose_command(CLI::App& app) {
   cmd->add_option("--target", args->target,
                   "checkerboard:COLSxROWS:SQUARE (COLSxROWS inner corners, e.g. "
                   "checkerboard:9x6:25mm) or marker:FAMILY:SIDE, every marker of the family "
-                  "printed SIDE wide (e.g. marker:apriltag_36h11:80mm)")
+                  "printed SIDE wide (e.g. marker:apriltag_36h11:80mm), or a marker map file "
+                  "MAP.yaml (.yaml or .yml; examples/maps/README.md): the camera's pose in the map")
       ->required();
   add_inputs_option(*cmd, args->inputs);
   cmd->add_flag("--csv", args->csv, "write CSV instead of JSON lines");
@@ -84,10 +105,11 @@ void add_pose_command(CLI::App& app) {
                 "checkerboards: filter the pose over time (removes jitter, follows motion; "
                 "resets when lost)");
   const CLI::Option* corner_sigma =
-      cmd->add_option("--corner-sigma", args->corner_sigma_px,
-                      "markers: corner noise in pixels per coordinate that sigma_mm, sigma_deg and "
-                      "ambiguous assume, when the fit's residual is not larger (e.g. 0.3 for "
-                      "blurred or compressed video)")
+      cmd->add_option(
+             "--corner-sigma", args->corner_sigma_px,
+             "markers and maps: corner noise in pixels per coordinate that sigma_mm, sigma_deg and "
+             "ambiguous assume, when the fit's residual is not larger (e.g. 0.3 for "
+             "blurred or compressed video)")
           ->check(CLI::PositiveNumber)
           ->capture_default_str();
   cmd->add_option("--annotate", args->annotate_dir,
@@ -99,8 +121,12 @@ void add_pose_command(CLI::App& app) {
       run_marker_poses(*args);
       return;
     }
+    if (is_map_file(args->target)) {
+      run_map_target(*args);
+      return;
+    }
     if (corner_sigma->count() > 0) {
-      throw InvalidArgument("--corner-sigma is for marker targets (marker:FAMILY:SIDE)");
+      throw InvalidArgument("--corner-sigma is for marker targets (marker:FAMILY:SIDE, MAP.yaml)");
     }
     run_board_pose(*args);
   });

@@ -396,6 +396,94 @@ TEST_F(CliTest, BadMarkerTargetsAreUsageErrors) {
   }
 }
 
+// The A4 sheet of six markers (examples/scenes/a4_map.yaml) located by its map: the joint pose
+// of the truth's camera_from_map in both frames, every marker used in the first, and in the
+// second the marker the scene moved rejected with its metadata while the pose stays right.
+TEST_F(CliTest, PoseInAMarkerMapMatchesTheRenderedTruthAndRejectsTheMovedMarker) {
+  const fs::path source = WAYMARK_SOURCE_DIR;
+  ASSERT_EQ(run("render " + (source / "examples/scenes/a4_map.yaml").string() + " -o " +
+                (dir_ / "a4").string())
+                .exit_code,
+            0);
+  const CliRun r =
+      run("pose --camera " + (source / "examples/scenes/markers_desk_camera.yml").string() +
+          " --target " + (source / "examples/maps/a4_six_markers.yaml").string() + " --annotate " +
+          (dir_ / "ann").string() + " " + (dir_ / "a4").string());
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto lines = json_lines(r.out);
+  ASSERT_EQ(lines.size(), 2u);
+  // The scene file's camera_from_map: translation [0.01, -0.005, 0.42].
+  const double truth_tvec_m[] = {0.01, -0.005, 0.42};
+  for (std::size_t f = 0; f < lines.size(); ++f) {
+    const auto& record = lines[f];
+    ASSERT_TRUE(record["detected"].get<bool>()) << record;
+    EXPECT_GE(record["detect_ms"].get<double>(), 0.0);
+    EXPECT_GE(record["solve_ms"].get<double>(), 0.0);
+    const auto& map = record["map"];
+    for (int k = 0; k < 3; ++k) {
+      EXPECT_NEAR(map["tvec_m"][k].get<double>(), truth_tvec_m[k], 3e-4) << "frame " << f;
+    }
+    EXPECT_EQ(map["rvec"].size(), 3u);
+    EXPECT_EQ(map["quaternion_wxyz"].size(), 4u);
+    EXPECT_EQ(map["camera_in_map_m"].size(), 3u);
+    EXPECT_NEAR(map["distance_m"].get<double>(), 0.42, 1e-3);
+    EXPECT_LT(map["reprojection_rms_px"].get<double>(), 0.2);
+    EXPECT_FALSE(map["ambiguous"].get<bool>());
+    EXPECT_GT(map["sigma_along_ray_mm"].get<double>(), 0.0);
+    EXPECT_TRUE(record["markers_not_in_map"].empty());
+  }
+  EXPECT_EQ(lines[0]["map"]["markers_used"].size(), 6u);
+  EXPECT_TRUE(lines[0]["map"]["markers_rejected"].empty());
+  EXPECT_EQ(lines[0]["map"]["markers_used"][0]["metadata"]["station"], "sheet A4");
+  const auto& second = lines[1]["map"];
+  EXPECT_EQ(second["markers_used"].size(), 5u);
+  ASSERT_EQ(second["markers_rejected"].size(), 1u);
+  const auto& rejected = second["markers_rejected"][0];
+  EXPECT_EQ(rejected["id"], 5);
+  EXPECT_EQ(rejected["family"], "apriltag_36h11");
+  EXPECT_EQ(rejected["metadata"]["bay"], "7");
+  EXPECT_GT(rejected["reprojection_rms_px"].get<double>(), 10.0);  // 20 mm at 0.42 m
+  EXPECT_TRUE(fs::exists(dir_ / "ann" / "frame_0001.png"));
+}
+
+// A map the pose cannot use: "error: " naming the file, its line and what is wrong, exit 2 (a
+// file that cannot be read: exit 1), nothing on stdout.
+TEST_F(CliTest, BadMarkerMapsAreRefusedWithTheirLine) {
+  const std::string camera_and_photo = " --camera " +
+                                       (kOpenCvData / "left_intrinsics.yml").string() + " " +
+                                       (kOpenCvData / "left01.jpg").string();
+  const std::string marker =
+      "  - family: apriltag_36h11\n"
+      "    id: 1\n"
+      "    side_m: 0.05\n"
+      "    map_from_marker: {translation_m: [0, 0, 0], quaternion_wxyz: [1, 0, 0, 0]}\n";
+  struct Case {
+    std::string name;
+    std::string yaml;
+    int exit_code;
+    std::string message_part;
+  };
+  for (const Case& c : {
+           Case{"family.yaml", "markers:\n" + marker + "  - family: apriltag_99h9\n", 2,
+                "family.yaml:6: markers[1].family: unknown marker family 'apriltag_99h9'"},
+           Case{"duplicate.yaml", "markers:\n" + marker + marker, 2,
+                "duplicate.yaml:7: markers[1].id: apriltag_36h11 id 1 is already in the map"},
+           Case{"missing.yaml", "", 1, "cannot open map file"},
+       }) {
+    const fs::path file = dir_ / c.name;
+    if (!c.yaml.empty()) std::ofstream(file) << c.yaml;
+    const CliRun r = run("pose --target " + file.string() + camera_and_photo);
+    EXPECT_EQ(r.exit_code, c.exit_code) << c.name << "\n" << r.err;
+    EXPECT_EQ(r.err.rfind("error: ", 0), 0u) << c.name << "\n" << r.err;
+    EXPECT_NE(r.err.find(c.message_part), std::string::npos) << c.name << "\n" << r.err;
+    EXPECT_TRUE(r.out.empty()) << c.name << "\n" << r.out;
+  }
+  const fs::path map = fs::path(WAYMARK_SOURCE_DIR) / "examples/maps/a4_six_markers.yaml";
+  const CliRun csv = run("pose --csv --target " + map.string() + camera_and_photo);
+  EXPECT_EQ(csv.exit_code, 2);
+  EXPECT_NE(csv.err.find("--csv is not available for map targets"), std::string::npos) << csv.err;
+}
+
 // A frame that cannot be read, whether it is the only input or one file of a folder, gets a
 // record with "error" in its place; the run goes on and exits 3. libjpeg's own words reach the
 // record, not the terminal.

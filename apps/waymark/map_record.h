@@ -1,0 +1,38 @@
+#pragma once
+// The per-frame record of `waymark pose --target MAP.yaml`, in the field names the README
+// documents, as JSON (one object per frame):
+//   frame, source, time_s, detected (a map pose was found), detect_ms, solve_ms,
+//   map: null, or the joint pose camera_from_map (rvec, tvec_m, quaternion_wxyz, distance_m),
+//        the camera's place in the map (camera_in_map_m, camera_quaternion_wxyz_in_map: of
+//        map_from_camera), reprojection_rms_px, ambiguous, sigma_mm, sigma_along_ray_mm,
+//        sigma_deg, corner_sigma_px, and
+//        markers_used / markers_rejected: [{family, id, reprojection_rms_px, metadata,
+//        corners_px}], a rejected marker's error being what shows it moved,
+//   markers_not_in_map: [{family, id, corners_px}] the map's families' markers the map lacks,
+//   error: set when the frame could not be read.
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include <waymark/detect/marker_detector.h>
+#include <waymark/maps/map_pose.h>
+
+namespace waymark::cli {
+
+struct MapFrameReport {
+  int frame = 0;
+  std::string source;
+  double time_s = 0;
+  double detect_ms = 0;
+  double solve_ms = 0;
+  std::vector<MarkerDetection> markers;  // every detection of the map's families
+  std::optional<MapPose> pose;           // its fits index into `markers`
+  std::string error;                     // set when the frame could not be read (Frame::error)
+};
+
+nlohmann::json to_json(const MapFrameReport& report, const MarkerMap& map);
+
+}  // namespace waymark::cli

@@ -1,0 +1,90 @@
+#include "map_run.h"
+
+#include <chrono>
+#include <ostream>
+#include <string>
+
+#include <waymark/calib/view_detection.h>
+#include <waymark/core/image_view.h>
+#include <waymark/detect/marker_detector.h>
+#include <waymark/io/overlay.h>
+#include <waymark/io/result_writer.h>
+#include <waymark/maps/marker_map_file.h>
+
+#include "annotation.h"
+#include "common_options.h"
+#include "map_record.h"
+
+namespace waymark::cli {
+namespace {
+
+// The map's axes at its origin, 5 cm long, when the pose is known; each map marker's numbered
+// corners and its id, in green when used and red with "rejected" when not.
+void write_annotation(AnnotationFolder& folder, const Frame& frame, const MapFrameReport& report,
+                      const Camera& camera) {
+  constexpr double kAxisLengthM = 0.05;
+  cv::Mat canvas = annotation_canvas(frame);
+  if (report.pose) draw_axes(canvas, camera, report.pose->camera_from_map, kAxisLengthM);
+  const auto label_fits = [&](const std::vector<MapMarkerFit>& fits, const char* suffix,
+                              const cv::Scalar& colour_bgr) {
+    for (const MapMarkerFit& fit : fits) {
+      const MarkerDetection& m = report.markers.at(fit.detection);
+      draw_numbered_points(canvas, {m.corners_px.begin(), m.corners_px.end()});
+      const Eigen::Vector2d centre =
+          0.25 * (m.corners_px[0] + m.corners_px[1] + m.corners_px[2] + m.corners_px[3]);
+      draw_cross(canvas, centre, colour_bgr, 6, std::to_string(m.id) + suffix);
+    }
+  };
+  if (report.pose) {
+    label_fits(report.pose->used, "", cv::Scalar(0, 255, 0));
+    label_fits(report.pose->rejected, " rejected", cv::Scalar(0, 0, 255));
+  }
+  folder.write(frame, canvas);
+}
+
+}  // namespace
+
+MarkerMap load_map_target(const std::filesystem::path& path) {
+  try {
+    return load_marker_map(path);
+  } catch (const FormatError& e) {
+    throw InvalidArgument(e.what());
+  }
+}
+
+void run_map_pose(FrameSource& source, const MarkerMap& map, const MapRunOptions& options,
+                  std::ostream& out) {
+  options.pose.validate();
+  MarkerDetectorOptions detector_options;
+  detector_options.families = map.family_names();
+  const MarkerDetector detector(detector_options);
+  std::optional<AnnotationFolder> annotations;
+  if (options.annotate_dir) annotations.emplace(*options.annotate_dir);
+  JsonLinesWriter json(out);
+
+  int unreadable = 0;
+  while (std::optional<Frame> frame = source.next()) {
+    MapFrameReport report;
+    report.frame = frame->index;
+    report.source = frame->source;
+    report.time_s = frame->time_s;
+    report.error = frame->error;
+    if (!frame->error.empty()) {
+      ++unreadable;
+      json.write(as_written(to_json(report, map), options.full_precision));
+      continue;
+    }
+    check_frame_size(options.camera, *frame);
+    const auto start = std::chrono::steady_clock::now();
+    report.markers = detector.detect(view_of(frame->gray));
+    report.detect_ms = ms_since(start);
+    const auto solve_start = std::chrono::steady_clock::now();
+    report.pose = solve_map_pose(options.camera, map, report.markers, options.pose);
+    report.solve_ms = ms_since(solve_start);
+    json.write(as_written(to_json(report, map), options.full_precision));
+    if (annotations) write_annotation(*annotations, *frame, report, options.camera);
+  }
+  if (unreadable > 0) throw UnreadableFrames(unreadable);
+}
+
+}  // namespace waymark::cli
