@@ -90,6 +90,7 @@ PoseError error_of(const Rigid3& estimate, const Rigid3& truth) {
 TEST(MapPose, TiltedViewsAtTheStudysDistanceMatchTheTruth) {
   std::mt19937_64 rng = testing::test_rng();
   double worst_mm = 0, worst_deg = 0;
+  int within_chi2_95 = 0;
   for (int v = 0; v < 12; ++v) {
     const Rigid3 truth = random_view(rng, 0.42, 30, 10, 0.02);
     const std::vector<MarkerDetection> seen = detect(map_scene(truth), rng());
@@ -100,12 +101,20 @@ TEST(MapPose, TiltedViewsAtTheStudysDistanceMatchTheTruth) {
     EXPECT_TRUE(pose->rejected.empty()) << "view " << v;
     EXPECT_FALSE(pose->ambiguous);
     EXPECT_LT(pose->reprojection_rms_px, 0.5);
+    EXPECT_GT(pose->sigma.translation_mm.norm(), 0);
     const PoseError e = error_of(pose->camera_from_map, truth);
     worst_mm = std::max(worst_mm, e.translation_mm);
     worst_deg = std::max(worst_deg, e.rotation_deg);
-    EXPECT_GT(pose->sigma.translation_mm.norm(), 0);
+    // The truth within the covariance's 95 % bound (chi-square, 6 dof): the default corner sigma,
+    // 0.1 px, is above these renders' corner noise, so it should hold in nearly every view.
+    const PoseVector e_vec = pose_error(pose->camera_from_map, truth);
+    within_chi2_95 += e_vec.dot(pose->covariance.ldlt().solve(e_vec)) <= 12.59;
   }
-  std::printf("0.42 m, tilt up to 30 deg: worst error %.3f mm, %.4f deg\n", worst_mm, worst_deg);
+  std::printf(
+      "0.42 m, tilt up to 30 deg: worst error %.3f mm, %.4f deg; truth within the 95 %% "
+      "bound in %d of 12 views\n",
+      worst_mm, worst_deg, within_chi2_95);
+  EXPECT_GE(within_chi2_95, 11);
   EXPECT_LT(worst_mm, 1.0);
   EXPECT_LT(worst_deg, 0.2);
 }
