@@ -11,11 +11,19 @@
 //     detected ones. The hypothesis is refined (Levenberg-Marquardt on the reprojection error of
 //     the agreeing markers' corners, cv::solvePnPRefineLM), the markers are checked again with
 //     the tighter `inlier_rms_px`, and it is refined once more on those inliers.
-//  3. The hypothesis with the most inliers wins, then the lower corner error.
+//  3. The hypothesis with the most inliers wins, then the lower corner error. Once one has every
+//     seen marker as an inlier the rest are skipped: they could only reach the same minimum.
 // A single marker's wrong solution of the planar ambiguity puts the other markers' corners off
 // by more than the threshold, or its refinement on them slides into the right minimum: the
 // ambiguity is resolved by the others. A moved marker fits no hypothesis the others agree on, so
 // it is rejected, not averaged in; it could win only where it outnumbers the markers that agree.
+//
+// Measured on rendered views of examples/maps/a4_six_markers.yaml (six 50 mm markers on an A4
+// sheet, 640x480, f = 560 px; map_pose_test.cc): at 0.42 m, tilted up to 30 degrees, errors
+// below 0.08 mm and 0.03 degree; far (1.1-1.7 m) and nearly frontal, where 16 of 360 single
+// markers' best poses were the flipped ones, the joint pose flipped in none of 60 views (worst
+// rotation error 0.16 degree); one marker slid 11 mm on the sheet was rejected at 13-16 px in
+// each of 6 views, the pose still within 0.09 mm and 0.03 degree.
 //
 // Covariance (pose/pose_covariance.h) of camera_from_map in that header's parameterisation: a
 // small rotation about the map origin with the camera's axes, then a translation of the map
@@ -40,7 +48,9 @@ struct MapPoseOptions {
   // its projected corners from the detected ones is below this, pixels. Loose, because a single
   // marker's pose is uncertain: its rotation error, a degree or two for a small marker, moves
   // markers 0.15 m away by several pixels; the refinement on the agreeing markers removes it.
-  // Raise it for maps larger in the image than about 10 marker sides. > 0, default 10.
+  // Raise it when single markers are much less sure of their pose than that (tiny, blurred),
+  // lower it when many markers sit close together and one may be moved by little. > 0,
+  // default 10.
   double candidate_rms_px = 10;
   // A marker is used (an inlier) when the RMS distance of its corners under the refined joint
   // pose is below this, pixels; else it is rejected. The detector's corners are good to about
@@ -55,7 +65,8 @@ struct MapPoseOptions {
   void validate() const;
 };
 
-// One seen map marker and how it fits the joint pose.
+// One seen map marker and how it fits the joint pose. `marker` points into the map given to
+// solve_map_pose, which must outlive the result.
 struct MapMarkerFit {
   std::size_t detection = 0;       // index into the detections given to solve_map_pose
   const MapMarker* marker = {};    // the map's marker of that family and id
