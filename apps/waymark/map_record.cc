@@ -1,7 +1,52 @@
 #include "map_record.h"
 
+#include <iterator>
+
+#include <waymark/io/result_writer.h>
+
 namespace waymark::cli {
 namespace {
+
+constexpr const char* kFrameColumns[] = {"frame",    "source",    "time_s",
+                                         "detected", "detect_ms", "solve_ms"};
+constexpr const char* kPoseColumns[] = {"rvec_x",
+                                        "rvec_y",
+                                        "rvec_z",
+                                        "tvec_x_m",
+                                        "tvec_y_m",
+                                        "tvec_z_m",
+                                        "quaternion_w",
+                                        "quaternion_x",
+                                        "quaternion_y",
+                                        "quaternion_z",
+                                        "distance_m",
+                                        "camera_in_map_x_m",
+                                        "camera_in_map_y_m",
+                                        "camera_in_map_z_m",
+                                        "reprojection_rms_px",
+                                        "ambiguous",
+                                        "sigma_x_mm",
+                                        "sigma_y_mm",
+                                        "sigma_z_mm",
+                                        "sigma_along_ray_mm",
+                                        "sigma_x_deg",
+                                        "sigma_y_deg",
+                                        "sigma_z_deg",
+                                        "corner_sigma_px"};
+constexpr const char* kMarkerColumns[] = {"family",
+                                          "id",
+                                          "status",
+                                          "marker_reprojection_rms_px",
+                                          "metadata",
+                                          "top_left_x_px",
+                                          "top_left_y_px",
+                                          "top_right_x_px",
+                                          "top_right_y_px",
+                                          "bottom_right_x_px",
+                                          "bottom_right_y_px",
+                                          "bottom_left_x_px",
+                                          "bottom_left_y_px",
+                                          "error"};
 
 nlohmann::json to_array(const Eigen::Vector3d& v) { return {v.x(), v.y(), v.z()}; }
 nlohmann::json to_array(const Eigen::Vector4d& v) { return {v[0], v[1], v[2], v[3]}; }
@@ -12,16 +57,20 @@ nlohmann::json corners_json(const MarkerDetection& m) {
   return corners;
 }
 
+nlohmann::json metadata_json(const MapMarker& marker) {
+  nlohmann::json metadata = nlohmann::json::object();
+  for (const auto& [key, value] : marker.metadata) metadata[key] = value;
+  return metadata;
+}
+
 nlohmann::json fits_json(const std::vector<MapMarkerFit>& fits,
                          const std::vector<MarkerDetection>& markers) {
   nlohmann::json out = nlohmann::json::array();
   for (const MapMarkerFit& fit : fits) {
-    nlohmann::json metadata = nlohmann::json::object();
-    for (const auto& [key, value] : fit.marker->metadata) metadata[key] = value;
     out.push_back({{"family", std::string(fit.marker->family->name())},
                    {"id", fit.marker->id},
                    {"reprojection_rms_px", fit.reprojection_rms_px},
-                   {"metadata", std::move(metadata)},
+                   {"metadata", metadata_json(*fit.marker)},
                    {"corners_px", corners_json(markers.at(fit.detection))}});
   }
   return out;
@@ -46,7 +95,87 @@ nlohmann::json pose_json(const MapPose& pose, const std::vector<MarkerDetection>
           {"markers_rejected", fits_json(pose.rejected, markers)}};
 }
 
+std::vector<std::string> pose_cells(const MapPose& pose) {
+  std::vector<std::string> cells;
+  const auto numbers = [&](const auto& values) {
+    for (double v : values) cells.push_back(csv_number(v));
+  };
+  const Rigid3& camera_from_map = pose.camera_from_map;
+  numbers(camera_from_map.rvec());
+  numbers(camera_from_map.translation_m());
+  numbers(camera_from_map.quaternion_wxyz());
+  cells.push_back(csv_number(camera_from_map.translation_m().norm()));
+  numbers(camera_from_map.inverse().translation_m());
+  cells.push_back(csv_number(pose.reprojection_rms_px));
+  cells.push_back(pose.ambiguous ? "true" : "false");
+  numbers(pose.sigma.translation_mm);
+  cells.push_back(csv_number(pose.sigma.along_ray_mm));
+  numbers(pose.sigma.rotation_deg);
+  cells.push_back(csv_number(pose.corner_sigma_px));
+  return cells;
+}
+
+// The marker cells of one detection: how the joint pose treated it.
+std::vector<std::string> marker_cells(const MapFrameReport& report, std::size_t detection,
+                                      const MarkerMap& map) {
+  const MarkerDetection& m = report.markers[detection];
+  std::string status = "not_in_map";
+  std::string rms;
+  const auto find_fit = [&](const std::vector<MapMarkerFit>& fits, const char* name) {
+    for (const MapMarkerFit& fit : fits) {
+      if (fit.detection != detection) continue;
+      status = name;
+      rms = csv_number(fit.reprojection_rms_px);
+    }
+  };
+  if (report.pose) {
+    find_fit(report.pose->used, "used");
+    find_fit(report.pose->rejected, "rejected");
+  }
+  const MapMarker* marker = map.find(*m.family, m.id);
+  std::vector<std::string> cells = {std::string(m.family->name()), std::to_string(m.id), status,
+                                    rms, marker ? metadata_json(*marker).dump() : ""};
+  for (const Eigen::Vector2d& c : m.corners_px) {
+    cells.push_back(csv_number(c.x()));
+    cells.push_back(csv_number(c.y()));
+  }
+  cells.push_back("");  // error: markers come from a frame that was read
+  return cells;
+}
+
 }  // namespace
+
+std::vector<std::string> map_csv_header() {
+  std::vector<std::string> header(std::begin(kFrameColumns), std::end(kFrameColumns));
+  header.insert(header.end(), std::begin(kPoseColumns), std::end(kPoseColumns));
+  header.insert(header.end(), std::begin(kMarkerColumns), std::end(kMarkerColumns));
+  return header;
+}
+
+std::vector<std::vector<std::string>> map_csv_rows(const MapFrameReport& report,
+                                                   const MarkerMap& map) {
+  std::vector<std::string> frame_cells = {
+      std::to_string(report.frame), report.source,
+      csv_number(report.time_s),    report.pose ? "true" : "false",
+      csv_number(report.detect_ms), csv_number(report.solve_ms)};
+  std::vector<std::string> pose =
+      report.pose ? pose_cells(*report.pose) : std::vector<std::string>(std::size(kPoseColumns));
+  frame_cells.insert(frame_cells.end(), pose.begin(), pose.end());
+  std::vector<std::vector<std::string>> rows;
+  if (report.markers.empty()) {
+    rows.push_back(frame_cells);
+    rows.back().resize(map_csv_header().size());
+    rows.back().back() = report.error;
+    return rows;
+  }
+  for (std::size_t i = 0; i < report.markers.size(); ++i) {
+    std::vector<std::string> row = frame_cells;
+    const std::vector<std::string> marker = marker_cells(report, i, map);
+    row.insert(row.end(), marker.begin(), marker.end());
+    rows.push_back(std::move(row));
+  }
+  return rows;
+}
 
 nlohmann::json to_json(const MapFrameReport& report, const MarkerMap& map) {
   nlohmann::json not_in_map = nlohmann::json::array();

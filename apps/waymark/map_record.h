@@ -10,6 +10,10 @@
 //        corners_px}], a rejected marker's error being what shows it moved,
 //   markers_not_in_map: [{family, id, corners_px}] the map's families' markers the map lacks,
 //   error: set when the frame could not be read.
+// CSV: one row per map-family marker seen, the frame's joint pose repeated on each, then the
+// marker's family, id, status (used, rejected, not_in_map), its reprojection_rms_px under the
+// joint pose, its metadata as a JSON object and its corners; a frame without markers is one row
+// with those cells empty, so a stream has no gaps.
 
 #include <optional>
 #include <string>
@@ -34,5 +38,10 @@ struct MapFrameReport {
 };
 
 nlohmann::json to_json(const MapFrameReport& report, const MarkerMap& map);
+
+std::vector<std::string> map_csv_header();
+// The rows of one frame, each in map_csv_header()'s order.
+std::vector<std::vector<std::string>> map_csv_rows(const MapFrameReport& report,
+                                                   const MarkerMap& map);
 
 }  // namespace waymark::cli

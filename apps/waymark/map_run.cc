@@ -42,6 +42,15 @@ void write_annotation(AnnotationFolder& folder, const Frame& frame, const MapFra
   folder.write(frame, canvas);
 }
 
+void write_record(const MapFrameReport& report, const MarkerMap& map, bool full_precision,
+                  JsonLinesWriter& json, std::optional<CsvWriter>& csv) {
+  if (csv) {
+    for (const auto& row : map_csv_rows(report, map)) csv->write_row(row);
+  } else {
+    json.write(as_written(to_json(report, map), full_precision));
+  }
+}
+
 }  // namespace
 
 MarkerMap load_map_target(const std::filesystem::path& path) {
@@ -61,6 +70,8 @@ void run_map_pose(FrameSource& source, const MarkerMap& map, const MapRunOptions
   std::optional<AnnotationFolder> annotations;
   if (options.annotate_dir) annotations.emplace(*options.annotate_dir);
   JsonLinesWriter json(out);
+  std::optional<CsvWriter> csv;
+  if (options.csv) csv.emplace(out, map_csv_header());
 
   int unreadable = 0;
   while (std::optional<Frame> frame = source.next()) {
@@ -71,7 +82,7 @@ void run_map_pose(FrameSource& source, const MarkerMap& map, const MapRunOptions
     report.error = frame->error;
     if (!frame->error.empty()) {
       ++unreadable;
-      json.write(as_written(to_json(report, map), options.full_precision));
+      write_record(report, map, options.full_precision, json, csv);
       continue;
     }
     check_frame_size(options.camera, *frame);
@@ -81,7 +92,7 @@ void run_map_pose(FrameSource& source, const MarkerMap& map, const MapRunOptions
     const auto solve_start = std::chrono::steady_clock::now();
     report.pose = solve_map_pose(options.camera, map, report.markers, options.pose);
     report.solve_ms = ms_since(solve_start);
-    json.write(as_written(to_json(report, map), options.full_precision));
+    write_record(report, map, options.full_precision, json, csv);
     if (annotations) write_annotation(*annotations, *frame, report, options.camera);
   }
   if (unreadable > 0) throw UnreadableFrames(unreadable);

@@ -1,6 +1,7 @@
 #pragma once
 // The frame loop of `waymark pose --target MAP.yaml`: the map's markers in every frame, the
-// camera's joint pose in the map (maps/map_pose.h), one JSON record per frame (map_record.h) and
+// camera's joint pose in the map (maps/map_pose.h), one record per frame (JSON lines or CSV,
+// map_record.h) and
 // optionally an annotated image per frame.
 
 #include <filesystem>
@@ -17,6 +18,7 @@ namespace waymark::cli {
 struct MapRunOptions {
   Camera camera;
   MapPoseOptions pose;
+  bool csv = false;                                   // CSV instead of JSON lines (map_record.h)
   bool full_precision = false;                        // JSON numbers unrounded (as_written)
   std::optional<std::filesystem::path> annotate_dir;  // annotated frames go here
 };

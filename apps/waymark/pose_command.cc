@@ -61,11 +61,11 @@ void run_marker_poses(const PoseArgs& args) {
 
 void run_map_target(const PoseArgs& args) {
   if (args.smooth) throw InvalidArgument("--smooth filters a checkerboard's pose; not a map's yet");
-  if (args.csv) throw InvalidArgument("--csv is not available for map targets yet; use JSON lines");
   const MarkerMap map = load_map_target(args.target);
   MapRunOptions options;
   options.camera = load_camera(args.camera_file);
   options.pose.marker.corner_sigma_px = args.corner_sigma_px;
+  options.csv = args.csv;
   options.full_precision = args.full_precision;
   if (!args.annotate_dir.empty()) options.annotate_dir = args.annotate_dir;
   const std::unique_ptr<FrameSource> source = open_frame_source(args.inputs, {});

@@ -444,6 +444,20 @@ TEST_F(CliTest, PoseInAMarkerMapMatchesTheRenderedTruthAndRejectsTheMovedMarker)
   EXPECT_EQ(rejected["metadata"]["bay"], "7");
   EXPECT_GT(rejected["reprojection_rms_px"].get<double>(), 10.0);  // 20 mm at 0.42 m
   EXPECT_TRUE(fs::exists(dir_ / "ann" / "frame_0001.png"));
+
+  // CSV: one row per marker and frame, each with its status and metadata.
+  const CliRun csv =
+      run("pose --csv --camera " + (source / "examples/scenes/markers_desk_camera.yml").string() +
+          " --target " + (source / "examples/maps/a4_six_markers.yaml").string() + " " +
+          (dir_ / "a4").string());
+  ASSERT_EQ(csv.exit_code, 0) << csv.err;
+  EXPECT_EQ(std::count(csv.out.begin(), csv.out.end(), '\n'), 1 + 6 + 6);
+  EXPECT_EQ(csv.out.rfind("frame,source,time_s,detected,detect_ms,solve_ms,rvec_x,", 0), 0u);
+  EXPECT_NE(csv.out.find(",apriltag_36h11,5,rejected,"), std::string::npos) << csv.out;
+  EXPECT_NE(
+      csv.out.find(R"("{""bay"":""7"",""corner"":""bottom right"",""station"":""sheet A4""}")"),
+      std::string::npos)
+      << csv.out;
 }
 
 // A map the pose cannot use: "error: " naming the file, its line and what is wrong, exit 2 (a
@@ -478,10 +492,6 @@ TEST_F(CliTest, BadMarkerMapsAreRefusedWithTheirLine) {
     EXPECT_NE(r.err.find(c.message_part), std::string::npos) << c.name << "\n" << r.err;
     EXPECT_TRUE(r.out.empty()) << c.name << "\n" << r.out;
   }
-  const fs::path map = fs::path(WAYMARK_SOURCE_DIR) / "examples/maps/a4_six_markers.yaml";
-  const CliRun csv = run("pose --csv --target " + map.string() + camera_and_photo);
-  EXPECT_EQ(csv.exit_code, 2);
-  EXPECT_NE(csv.err.find("--csv is not available for map targets"), std::string::npos) << csv.err;
 }
 
 // A frame that cannot be read, whether it is the only input or one file of a folder, gets a
