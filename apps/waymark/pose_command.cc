@@ -135,7 +135,9 @@ void add_pose_command(CLI::App& app) {
                   "(\"alternative\") and \"ambiguous\" when the image cannot tell the two apart\n"
                   "(small, far or nearly frontal markers): then use it only with other evidence.\n"
                   "sigma_mm and sigma_deg assume corners good to --corner-sigma or to the fit's\n"
-                  "residual, whichever is larger.\n") +
+                  "residual, whichever is larger.\n"
+                  "A map's pose comes from every map marker in view; markers whose corners do\n"
+                  "not fit it (moved, misplaced) are listed in \"markers_rejected\".\n") +
       kMarkerSizeHelp + "\n" + kLengthHelp + "\n" + kExitCodesHelp + "\n");
 }
 
