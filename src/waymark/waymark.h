@@ -20,6 +20,7 @@
 #include <waymark/io/frame_source.h>
 #include <waymark/io/overlay.h>
 #include <waymark/io/result_writer.h>
+#include <waymark/io/yaml_fields.h>
 
 #include <waymark/markers/code_lookup.h>
 #include <waymark/markers/family.h>
@@ -68,6 +69,10 @@
 #include <waymark/calib/outlier_rejection.h>
 #include <waymark/calib/sharpness.h>
 #include <waymark/calib/view_detection.h>
+
+#include <waymark/maps/map_pose.h>
+#include <waymark/maps/marker_map.h>
+#include <waymark/maps/marker_map_file.h>
 
 #include <waymark/localize/motion_imm.h>
 #include <waymark/localize/pose_filter.h>
