@@ -2,6 +2,7 @@
 
 #include <charconv>
 #include <string>
+#include <vector>
 
 #include <waymark/core/error.h>
 #include <waymark/core/units.h>
@@ -23,7 +24,83 @@ int parse_count(std::string_view text, const std::string& spec) {
   return value;
 }
 
+constexpr std::string_view kCharucoForm =
+    "charuco:COLSxROWS:SQUARE:MARKER:FAMILY with COLSxROWS the squares and SQUARE, MARKER their "
+    "sides with a unit, e.g. charuco:5x7:40mm:20mm:aruco_6x6_250";
+constexpr std::string_view kGridForm =
+    "grid:COLSxROWS:MARKER:GAP:FAMILY with COLSxROWS the markers and MARKER, GAP the marker side "
+    "and the white between markers with a unit, e.g. grid:5x7:40mm:10mm:aruco_6x6_250";
+
+std::vector<std::string_view> split_fields(std::string_view text) {
+  std::vector<std::string_view> fields;
+  for (std::size_t start = 0;;) {
+    const std::size_t end = text.find(':', start);
+    fields.push_back(text.substr(start, end - start));
+    if (end == std::string_view::npos) return fields;
+    start = end + 1;
+  }
+}
+
+// The fields of a board spec after its kind: COLSxROWS, two lengths, the family.
+struct BoardFields {
+  int cols = 0;
+  int rows = 0;
+  double first_m = 0;
+  double second_m = 0;
+  std::string family;
+};
+
+BoardFields parse_board_fields(std::string_view text) {
+  const std::vector<std::string_view> fields = split_fields(text);
+  if (fields.size() != 5) {
+    throw InvalidArgument("it has " + std::to_string(fields.size()) + " fields, not 5");
+  }
+  const std::size_t x = fields[1].find('x');
+  if (x == std::string_view::npos) throw InvalidArgument("the grid must be COLSxROWS");
+  BoardFields parsed;
+  const auto count = [&](std::string_view field) {
+    int value = 0;
+    const auto [end, ec] = std::from_chars(field.data(), field.data() + field.size(), value);
+    if (ec != std::errc() || end != field.data() + field.size()) {
+      throw InvalidArgument("'" + std::string(field) + "' is not a whole number");
+    }
+    return value;
+  };
+  parsed.cols = count(fields[1].substr(0, x));
+  parsed.rows = count(fields[1].substr(x + 1));
+  parsed.first_m = parse_length_m(fields[2]);
+  parsed.second_m = parse_length_m(fields[3]);
+  parsed.family = std::string(fields[4]);
+  return parsed;
+}
+
 }  // namespace
+
+bool is_board_spec(std::string_view text) {
+  return text.starts_with("charuco:") || text.starts_with("grid:");
+}
+
+BoardSpec parse_board_spec(std::string_view text) {
+  const bool charuco = text.starts_with("charuco:");
+  const std::string_view form = charuco ? kCharucoForm : kGridForm;
+  try {
+    if (!is_board_spec(text)) throw InvalidArgument("not a board of markers");
+    const BoardFields fields = parse_board_fields(text);
+    if (charuco) {
+      const CharucoBoardSpec board{fields.cols, fields.rows, fields.first_m, fields.second_m,
+                                   fields.family};
+      board.validate();
+      return board;
+    }
+    const GridBoardSpec board{fields.cols, fields.rows, fields.first_m, fields.second_m,
+                              fields.family};
+    board.validate();
+    return board;
+  } catch (const InvalidArgument& e) {
+    throw InvalidArgument("target '" + std::string(text) + "': " + e.what() + "; expected " +
+                          std::string(form));
+  }
+}
 
 Checkerboard parse_checkerboard_spec(std::string_view text) {
   const std::string spec(text);
