@@ -30,10 +30,12 @@
 
 #include <waymark/detect/marker_detector.h>
 
+#include <waymark/boards/board_detector.h>
 #include <waymark/boards/charuco_print.h>
 #include <waymark/boards/checkerboard.h>
 #include <waymark/boards/checkerboard_centre.h>
 #include <waymark/boards/checkerboard_detector.h>
+#include <waymark/boards/marker_board.h>
 #include <waymark/boards/target_spec.h>
 
 #include <waymark/print/checkerboard_sheet.h>
@@ -50,6 +52,7 @@
 #include <waymark/sim/scene_file.h>
 #include <waymark/sim/target_print_from_spec.h>
 
+#include <waymark/pose/board_pose.h>
 #include <waymark/pose/marker_pose.h>
 #include <waymark/pose/planar_pose.h>
 #include <waymark/pose/pose_covariance.h>

@@ -48,7 +48,9 @@ std::vector<BoardPoint> grid_points(const std::vector<BoardMarker>& markers) {
   std::vector<BoardPoint> points;
   for (const BoardMarker& m : markers) {
     for (int k = 0; k < 4; ++k) {
-      points.push_back({4 * m.detection.id + k, m.detection.corners_px[k], m.corners_in_board[k],
+      points.push_back({4 * m.detection.id + k,
+                        m.detection.corners_px[k],
+                        m.corners_in_board[k],
                         {m.detection.id, -1}});
     }
   }
@@ -149,10 +151,9 @@ BoardDetection BoardDetector::detect(const GrayImageView& image,
     // The round window and the X-junction ring stay inside the white gap: past it the marker's
     // own corner and edges would pull the fit.
     internal::CornerRefinementOptions refinement;
-    refinement.half_window_px = std::clamp(static_cast<int>(0.6 * clearance_px), 2,
-                                           internal::kMaxRefinementHalfWindowPx);
-    const std::optional<Eigen::Vector2d> refined =
-        refiner.refine(image, predicted_px, refinement);
+    refinement.half_window_px =
+        std::clamp(static_cast<int>(0.6 * clearance_px), 2, internal::kMaxRefinementHalfWindowPx);
+    const std::optional<Eigen::Vector2d> refined = refiner.refine(image, predicted_px, refinement);
     if (!refined ||
         (*refined - predicted_px).norm() > options_.max_corner_shift_fraction * clearance_px) {
       continue;

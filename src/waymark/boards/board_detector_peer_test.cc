@@ -30,9 +30,9 @@ struct Case {
 
 cv::Mat flat_board(const cv::Ptr<cv::aruco::CharucoBoard>& board) {
   cv::Mat flat;
-  board->draw(cv::Size(100 * board->getChessboardSize().width,
-                       100 * board->getChessboardSize().height),
-              flat, 40, 1);
+  board->draw(
+      cv::Size(100 * board->getChessboardSize().width, 100 * board->getChessboardSize().height),
+      flat, 40, 1);
   return flat;
 }
 
@@ -104,14 +104,13 @@ const Case kCases[] = {
 };
 
 cv::Mat perspective(const cv::Size& size) {
-  const std::vector<cv::Point2f> from = {{0, 0},
-                                         {static_cast<float>(size.width), 0},
-                                         {static_cast<float>(size.width),
-                                          static_cast<float>(size.height)},
-                                         {0, static_cast<float>(size.height)}};
+  const std::vector<cv::Point2f> from = {
+      {0, 0},
+      {static_cast<float>(size.width), 0},
+      {static_cast<float>(size.width), static_cast<float>(size.height)},
+      {0, static_cast<float>(size.height)}};
   const float w = static_cast<float>(size.width), h = static_cast<float>(size.height);
-  const std::vector<cv::Point2f> to = {
-      {120, 60}, {w + 40, 130}, {w - 10, h + 150}, {70, h + 40}};
+  const std::vector<cv::Point2f> to = {{120, 60}, {w + 40, 130}, {w - 10, h + 150}, {70, h + 40}};
   return cv::getPerspectiveTransform(from, to);
 }
 
@@ -134,9 +133,9 @@ TEST(BoardDetectorPeer, WarpedAndCutOpenCvBoardGivesOpenCvsCornerIds) {
     expect_same_corners(c, warp, cv::Rect(0, 0, size.width + 200, size.height + 200));
     // The left 55 % and the bottom 60 %: a partly visible board.
     expect_same_corners(c, warp, cv::Rect(0, 0, (size.width + 200) * 55 / 100, size.height + 200));
-    expect_same_corners(c, warp,
-                        cv::Rect(0, (size.height + 200) * 2 / 5, size.width + 200,
-                                 (size.height + 200) * 3 / 5));
+    expect_same_corners(
+        c, warp,
+        cv::Rect(0, (size.height + 200) * 2 / 5, size.width + 200, (size.height + 200) * 3 / 5));
   }
 }
 

@@ -44,8 +44,8 @@ inline PartialCharucoView partial_charuco_view(CharucoViewSpec spec, double mark
   part.camera_from_board = view.rendered.truth[0].camera_from_target;
   for (const Eigen::Vector3d& corner : charuco_corners_in_board(part.board)) {
     const Eigen::Vector2d px = *part.camera.project(part.camera_from_board * corner);
-    const bool inside = px.x() >= 2 && px.y() >= 2 && px.x() <= keep.width - 3 &&
-                        px.y() <= keep.height - 3;
+    const bool inside =
+        px.x() >= 2 && px.y() >= 2 && px.x() <= keep.width - 3 && px.y() <= keep.height - 3;
     part.corners_px.push_back(inside ? std::optional(px) : std::nullopt);
   }
   return part;

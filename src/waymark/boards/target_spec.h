@@ -2,7 +2,8 @@
 // Targets as a person writes them on the command line and in scene files:
 //   checkerboard:COLSxROWS:SQUARE    e.g. checkerboard:9x6:25mm  (inner corners, square side)
 //   charuco:COLSxROWS:SQUARE:MARKER:FAMILY   e.g. charuco:5x7:40mm:20mm:aruco_6x6_250
-//       (squares, as OpenCV's CharucoBoard::create(squaresX, squaresY, ...), square and marker side)
+//       (squares, as OpenCV's CharucoBoard::create(squaresX, squaresY, ...), square and marker
+//       side)
 //   grid:COLSxROWS:MARKER:GAP:FAMILY         e.g. grid:5x7:40mm:10mm:aruco_6x6_250
 //       (markers, as OpenCV's GridBoard::create(markersX, markersY, markerLength,
 //       markerSeparation, ...))
