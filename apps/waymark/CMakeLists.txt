@@ -1,6 +1,7 @@
 add_executable(waymark_cli
   main.cc
   annotation.cc
+  board_run.cc
   calibrate_command.cc
   check_calibration_command.cc
   checkerboard_record.cc

@@ -1,7 +1,8 @@
-// waymark pose --camera FILE --target checkerboard:COLSxROWS:SQUARE | marker:FAMILY:SIDE INPUT...
+// waymark pose --camera FILE --target checkerboard:COLSxROWS:SQUARE | marker:FAMILY:SIDE |
+//   charuco:... | grid:... INPUT...
 // Detects the target and solves its pose in the camera frame in every frame: camera_from_board
-// (--smooth filters it), or camera_from_marker for every marker of the family, with both
-// solutions of the planar ambiguity and the pose's standard deviations.
+// (--smooth filters a checkerboard's), or camera_from_marker for every marker of the family, with
+// both solutions of the planar ambiguity and the pose's standard deviations.
 
 #include <iostream>
 #include <memory>
@@ -15,6 +16,7 @@
 #include <waymark/io/frame_source.h>
 #include <waymark/markers/marker_spec.h>
 
+#include "board_run.h"
 #include "checkerboard_run.h"
 #include "commands.h"
 #include "common_options.h"
@@ -52,6 +54,22 @@ void run_marker_poses(const PoseArgs& args) {
   run_markers(*source, options, std::cout);
 }
 
+void run_marker_board_pose(const PoseArgs& args) {
+  if (args.smooth || args.csv) {
+    throw InvalidArgument(
+        "--smooth and --csv are for checkerboards and markers; a board of "
+        "markers (charuco:, grid:) gives JSON lines");
+  }
+  BoardRunOptions options{args.target,
+                          parse_board_spec(args.target),
+                          load_camera(args.camera_file),
+                          args.full_precision,
+                          {}};
+  if (!args.annotate_dir.empty()) options.annotate_dir = args.annotate_dir;
+  const std::unique_ptr<FrameSource> source = open_frame_source(args.inputs, {});
+  run_board(*source, options, std::cout);
+}
+
 void run_board_pose(const PoseArgs& args) {
   const Checkerboard board = parse_checkerboard_spec(args.target);
   CheckerboardRunOptions options;
@@ -75,7 +93,10 @@ void add_pose_command(CLI::App& app) {
   cmd->add_option("--target", args->target,
                   "checkerboard:COLSxROWS:SQUARE (COLSxROWS inner corners, e.g. "
                   "checkerboard:9x6:25mm) or marker:FAMILY:SIDE, every marker of the family "
-                  "printed SIDE wide (e.g. marker:apriltag_36h11:80mm)")
+                  "printed SIDE wide (e.g. marker:apriltag_36h11:80mm) or a board of markers: "
+                  "charuco:COLSxROWS:SQUARE:MARKER:FAMILY (COLSxROWS squares, e.g. "
+                  "charuco:5x7:40mm:20mm:aruco_6x6_250) or grid:COLSxROWS:MARKER:GAP:FAMILY "
+                  "(COLSxROWS markers, e.g. grid:5x7:40mm:10mm:aruco_6x6_250)")
       ->required();
   add_inputs_option(*cmd, args->inputs);
   cmd->add_flag("--csv", args->csv, "write CSV instead of JSON lines");
@@ -101,6 +122,10 @@ void add_pose_command(CLI::App& app) {
     }
     if (corner_sigma->count() > 0) {
       throw InvalidArgument("--corner-sigma is for marker targets (marker:FAMILY:SIDE)");
+    }
+    if (is_board_spec(args->target)) {
+      run_marker_board_pose(*args);
+      return;
     }
     run_board_pose(*args);
   });

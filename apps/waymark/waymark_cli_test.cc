@@ -396,6 +396,93 @@ TEST_F(CliTest, BadMarkerTargetsAreUsageErrors) {
   }
 }
 
+// A ChArUco board rendered whole and partly out of view: its joint pose matches the truth, with
+// OpenCV's corner ids and the markers used.
+TEST_F(CliTest, PoseOfAChArUcoBoardMatchesTheRenderedTruth) {
+  const fs::path scene = dir_ / "charuco.yaml";
+  std::ofstream(scene)
+      << R"(camera: {fx: 560, fy: 560, cx: 319.5, cy: 239.5, width: 640, height: 480,
+         distortion: [-0.05, 0.01, 0, 0, 0]}
+targets:
+  - name: board
+    spec: charuco:5x7:40mm:20mm:aruco_6x6_250
+    pose: {translation_m: [0.0, 0.0, 0.6], rpy_deg: [190, 10, 5]}
+background: {kind: texture, grey: 120, seed: 5}
+noise_sigma_grey: 1.0
+seed: 3
+frames:
+  - {}
+  - poses:
+      board: {translation_m: [0.3, 0.0, 0.6], rpy_deg: [170, -15, 20]}
+)";
+  ASSERT_EQ(run("render " + scene.string() + " -o " + (dir_ / "views").string()).exit_code, 0);
+  nlohmann::json truth;
+  std::ifstream(dir_ / "views" / "ground_truth.json") >> truth;
+  const std::string camera =
+      (fs::path(WAYMARK_SOURCE_DIR) / "examples/scenes/markers_desk_camera.yml").string();
+  const CliRun r =
+      run("pose --camera " + camera + " --target charuco:5x7:40mm:20mm:aruco_6x6_250 --annotate " +
+          (dir_ / "ann").string() + " " + (dir_ / "views").string());
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto lines = json_lines(r.out);
+  ASSERT_EQ(lines.size(), 2u);
+  for (std::size_t f = 0; f < lines.size(); ++f) {
+    EXPECT_TRUE(lines[f]["detected"].get<bool>());
+    EXPECT_GE(lines[f]["detect_ms"].get<double>(), 0.0);
+    EXPECT_GE(lines[f]["solve_ms"].get<double>(), 0.0);
+    ASSERT_EQ(lines[f]["boards"].size(), 1u);
+    const auto& board = lines[f]["boards"][0];
+    ASSERT_TRUE(board["solved"].get<bool>());
+    const auto& pose = board["camera_from_board"];
+    const auto& target = truth["frames"][f]["targets"][0];
+    for (int k = 0; k < 3; ++k) {
+      EXPECT_NEAR(pose["tvec_m"][k].get<double>(), target["tvec_m"][k].get<double>(), 2e-3)
+          << "frame " << f << " axis " << k;
+    }
+    EXPECT_EQ(pose["quaternion_wxyz"].size(), 4u);
+    EXPECT_LT(pose["reprojection_rms_px"].get<double>(), 0.2);
+    EXPECT_GT(board["alternative"]["reprojection_rms_px"].get<double>(),
+              pose["reprojection_rms_px"].get<double>());
+    EXPECT_TRUE(board["markers_rejected"].empty());
+    EXPECT_EQ(board["corners_used"].get<std::size_t>(), board["corners"].size());
+  }
+  // Whole: all 24 inner corners with ids 0..23 and all 17 markers; partly out of view: fewer.
+  const auto& whole = lines[0]["boards"][0];
+  ASSERT_EQ(whole["corners"].size(), 24u);
+  for (int id = 0; id < 24; ++id) EXPECT_EQ(whole["corners"][id]["id"].get<int>(), id);
+  EXPECT_EQ(whole["markers_used"].size(), 17u);
+  const auto& part = lines[1]["boards"][0];
+  EXPECT_LT(part["corners"].size(), 24u);
+  EXPECT_GE(part["corners"].size(), 6u);
+  EXPECT_TRUE(fs::exists(dir_ / "ann" / "frame_0001.png"));
+}
+
+// A board spec the pose cannot use: "error: " naming the spec and what is wrong, exit 2.
+TEST_F(CliTest, BadBoardTargetsAreUsageErrors) {
+  const std::string camera_and_photo = " --camera " +
+                                       (kOpenCvData / "left_intrinsics.yml").string() + " " +
+                                       (kOpenCvData / "left01.jpg").string();
+  struct Case {
+    std::string args;
+    std::string message_part;
+  };
+  for (const Case& c : {
+           Case{"pose --target charuco:5x7:40:20mm:aruco_6x6_250", "length '40': no unit"},
+           Case{"pose --target charuco:1x7:40mm:20mm:aruco_6x6_250", "at least 2x2 squares"},
+           Case{"pose --target charuco:5x7:40mm:40mm:aruco_6x6_250", "smaller than square_m"},
+           Case{"pose --target charuco:10x11:40mm:30mm:aruco_4x4_50", "too few for the 55"},
+           Case{"pose --target grid:8x8:40mm:10mm:aruco_4x4_50", "too few for the 64"},
+           Case{"pose --target grid:5x7:40mm:aruco_4x4_50", "expected grid:COLSxROWS"},
+           Case{"pose --csv --target charuco:5x7:40mm:20mm:aruco_6x6_250", "gives JSON lines"},
+       }) {
+    const CliRun r = run(c.args + camera_and_photo);
+    EXPECT_EQ(r.exit_code, 2) << c.args << "\n" << r.err;
+    EXPECT_EQ(r.err.rfind("error: ", 0), 0u) << c.args << "\n" << r.err;
+    EXPECT_NE(r.err.find(c.message_part), std::string::npos) << c.args << "\n" << r.err;
+    EXPECT_TRUE(r.out.empty()) << c.args << "\n" << r.out;
+  }
+}
+
 // A frame that cannot be read, whether it is the only input or one file of a folder, gets a
 // record with "error" in its place; the run goes on and exits 3. libjpeg's own words reach the
 // record, not the terminal.

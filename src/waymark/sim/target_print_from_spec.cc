@@ -2,6 +2,7 @@
 
 #include <string>
 
+#include <waymark/boards/charuco_print.h>
 #include <waymark/boards/target_spec.h>
 #include <waymark/core/error.h>
 #include <waymark/markers/marker_print.h>
@@ -17,10 +18,14 @@ TargetPrint target_print_from_spec(std::string_view spec) {
     const MarkerSpec marker = parse_marker_spec(spec);
     return print_marker(*marker.family, marker.id, marker.side_m, kMarkerPrintPxPerCell);
   }
+  if (spec.starts_with("charuco:")) {
+    return print_charuco_board(std::get<CharucoBoardSpec>(parse_board_spec(spec)));
+  }
   throw InvalidArgument("unknown target '" + std::string(spec) +
                         "'; known targets: checkerboard:COLSxROWS:SQUARE (e.g. "
                         "checkerboard:9x6:25mm), marker:FAMILY:ID:SIDE (e.g. "
-                        "marker:apriltag_36h11:0:80mm)");
+                        "marker:apriltag_36h11:0:80mm), charuco:COLSxROWS:SQUARE:MARKER:FAMILY "
+                        "(e.g. charuco:5x7:40mm:20mm:aruco_6x6_250)");
 }
 
 }  // namespace waymark

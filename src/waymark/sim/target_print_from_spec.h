@@ -19,7 +19,9 @@ inline constexpr int kMarkerPrintPxPerCell = 4;
 // "checkerboard:9x6:25mm" -> the board with a one-square white quiet zone on every side, its
 // inner corners as keypoints (boards/checkerboard.h gives their order).
 // "marker:apriltag_36h11:7:80mm" -> the marker with its quiet zone, the printed square's corners
-// as keypoints (markers/marker_print.h). Throws InvalidArgument
+// as keypoints (markers/marker_print.h).
+// "charuco:5x7:40mm:20mm:aruco_6x6_250" -> the board with half a square of white paper around it,
+// every marker's corners as keypoints (boards/charuco_print.h). Throws InvalidArgument
 // naming the spec and the forms accepted when the text is no known target.
 TargetPrint target_print_from_spec(std::string_view spec);
 
