@@ -399,22 +399,7 @@ TEST_F(CliTest, BadMarkerTargetsAreUsageErrors) {
 // A ChArUco board rendered whole and partly out of view: its joint pose matches the truth, with
 // OpenCV's corner ids and the markers used.
 TEST_F(CliTest, PoseOfAChArUcoBoardMatchesTheRenderedTruth) {
-  const fs::path scene = dir_ / "charuco.yaml";
-  std::ofstream(scene)
-      << R"(camera: {fx: 560, fy: 560, cx: 319.5, cy: 239.5, width: 640, height: 480,
-         distortion: [-0.05, 0.01, 0, 0, 0]}
-targets:
-  - name: board
-    spec: charuco:5x7:40mm:20mm:aruco_6x6_250
-    pose: {translation_m: [0.0, 0.0, 0.6], rpy_deg: [190, 10, 5]}
-background: {kind: texture, grey: 120, seed: 5}
-noise_sigma_grey: 1.0
-seed: 3
-frames:
-  - {}
-  - poses:
-      board: {translation_m: [0.3, 0.0, 0.6], rpy_deg: [170, -15, 20]}
-)";
+  const fs::path scene = fs::path(WAYMARK_SOURCE_DIR) / "examples/scenes/charuco_desk.yaml";
   ASSERT_EQ(run("render " + scene.string() + " -o " + (dir_ / "views").string()).exit_code, 0);
   nlohmann::json truth;
   std::ifstream(dir_ / "views" / "ground_truth.json") >> truth;
