@@ -1,7 +1,7 @@
 // waymark print --target SPEC -o FILE [--ids LIST] [--page fit|a4|letter] [--dpi N]: writes a
-// marker, a sheet of markers or a checkerboard at exact physical size as SVG, PDF or PNG (chosen
-// by FILE's extension). The layouts are documented in print/marker_sheet.h and
-// print/checkerboard_sheet.h, the formats in print/vector_page.h.
+// marker, a sheet of markers, a checkerboard or a ChArUco board at exact physical size as SVG, PDF
+// or PNG (chosen by FILE's extension). The layouts are documented in print/marker_sheet.h,
+// print/checkerboard_sheet.h and print/charuco_sheet.h, the formats in print/vector_page.h.
 
 #include <iostream>
 #include <memory>
@@ -14,6 +14,7 @@
 #include <waymark/core/units.h>
 #include <waymark/markers/family.h>
 #include <waymark/markers/marker_spec.h>
+#include <waymark/print/charuco_sheet.h>
 #include <waymark/print/checkerboard_sheet.h>
 #include <waymark/print/marker_sheet.h>
 #include <waymark/print/vector_page.h>
@@ -77,11 +78,18 @@ void run_print(const PrintOptions& options) {
   } else if (options.target.starts_with("checkerboard:")) {
     page = checkerboard_sheet_for(options, paper).page;
     what = "checkerboard";
+  } else if (options.target.starts_with("charuco:")) {
+    if (!options.ids.empty()) {
+      throw InvalidArgument("--ids applies to marker targets, not to '" + options.target + "'");
+    }
+    page = charuco_sheet(std::get<CharucoBoardSpec>(parse_board_spec(options.target)), paper).page;
+    what = "charuco board";
   } else {
     throw InvalidArgument("target '" + options.target +
                           "' is not printable; expected marker:FAMILY:ID:SIDE (e.g. "
-                          "marker:aruco_4x4_50:0:50mm) or checkerboard:COLSxROWS:SQUARE (e.g. "
-                          "checkerboard:9x6:25mm)");
+                          "marker:aruco_4x4_50:0:50mm), checkerboard:COLSxROWS:SQUARE (e.g. "
+                          "checkerboard:9x6:25mm) or charuco:COLSxROWS:SQUARE:MARKER:FAMILY (e.g. "
+                          "charuco:5x7:40mm:20mm:aruco_6x6_250)");
   }
   write_vector_page(options.out_file, page, write_options);
   std::cout << "wrote " << options.out_file << " (" << what << ", page "
@@ -116,7 +124,8 @@ void add_print_command(CLI::App& app) {
   print
       ->add_option("--target", options->target,
                    "marker:FAMILY:ID:SIDE (SIDE the printed square, e.g. 80mm, or border=LENGTH; "
-                   "see below) or checkerboard:COLSxROWS:SQUARE (inner corners)")
+                   "see below), checkerboard:COLSxROWS:SQUARE (inner corners) or "
+                   "charuco:COLSxROWS:SQUARE:MARKER:FAMILY (squares)")
       ->required();
   print
       ->add_option("-o,--out", options->out_file,

@@ -649,6 +649,22 @@ TEST_F(CliTest, PrintWritesAMarkerAtExactSize) {
   EXPECT_NE(text.str().find("width=\"66.6667mm\""), std::string::npos) << text.str().substr(0, 300);
 }
 
+TEST_F(CliTest, PrintWritesAChArUcoBoardAtExactSize) {
+  const fs::path svg = dir_ / "charuco.svg";
+  const CliRun r = run("print --target charuco:5x7:40mm:20mm:aruco_6x6_250 -o " + svg.string());
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.out.find("charuco board"), std::string::npos) << r.out;
+  std::ifstream in(svg);
+  std::stringstream text;
+  text << in.rdbuf();
+  // 5 squares of 40 mm plus half a square of margin on each side.
+  EXPECT_NE(text.str().find("width=\"240mm\""), std::string::npos) << text.str().substr(0, 300);
+  const CliRun too_big =
+      run("print --target charuco:5x7:40mm:20mm:aruco_6x6_250 --page a4 -o " + svg.string());
+  EXPECT_EQ(too_big.exit_code, 2);
+  EXPECT_NE(too_big.err.find("charuco board needs 240 x 326 mm"), std::string::npos) << too_big.err;
+}
+
 TEST_F(CliTest, PrintOfABorderSideWritesTheLargerPrintedSquareAndSaysBoth) {
   const fs::path svg = dir_ / "tag41.svg";
   const CliRun r = run("print --target marker:apriltag_41h12:0:border=50mm -o " + svg.string());

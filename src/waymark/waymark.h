@@ -38,6 +38,7 @@
 #include <waymark/boards/marker_board.h>
 #include <waymark/boards/target_spec.h>
 
+#include <waymark/print/charuco_sheet.h>
 #include <waymark/print/checkerboard_sheet.h>
 #include <waymark/print/marker_sheet.h>
 #include <waymark/print/vector_page.h>

@@ -2,10 +2,11 @@
 # checkerboards laid out on paper. Kept out of markers and boards so that linking a detector
 # needs none of io's files, video or YAML.
 waymark_add_module(print
-  SOURCES vector_page.cc marker_sheet.cc checkerboard_sheet.cc
+  SOURCES vector_page.cc marker_sheet.cc checkerboard_sheet.cc charuco_sheet.cc
   DEPENDS waymark_core waymark_io waymark_markers waymark_boards opencv_imgproc opencv_imgcodecs)
 if(WAYMARK_BUILD_TESTS)
   waymark_add_test(print vector_page_test.cc)
   waymark_add_test(print checkerboard_sheet_test.cc)
+  waymark_add_test(print charuco_sheet_test.cc)
   waymark_add_test(print marker_sheet_test.cc PEERS OpenCVAruco DEPENDS opencv_aruco)
 endif()
