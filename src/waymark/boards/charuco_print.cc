@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include <waymark/core/error.h>
+#include <waymark/core/image_view.h>
 #include <waymark/markers/family.h>
 #include <waymark/markers/marker_geometry.h>
 #include <waymark/markers/marker_print.h>
@@ -20,6 +21,10 @@ void CharucoBoardSpec::validate() const {
   require(squares_x >= 2 && squares_y >= 2, "it needs at least 2x2 squares, got " +
                                                 std::to_string(squares_x) + "x" +
                                                 std::to_string(squares_y));
+  require(squares_x <= kMaxSquaresPerSide && squares_y <= kMaxSquaresPerSide,
+          std::to_string(squares_x) + "x" + std::to_string(squares_y) +
+              " squares is too large: at most " + std::to_string(kMaxSquaresPerSide) +
+              " squares a side");
   require(std::isfinite(square_m) && square_m > 0, "square_m must be positive");
   require(std::isfinite(marker_m) && marker_m > 0 && marker_m < square_m,
           "marker_m must be positive and smaller than square_m");
@@ -38,8 +43,17 @@ TargetPrint print_charuco_board(const CharucoBoardSpec& board, int px_per_cell,
           "margin_squares must be zero or positive");
   const MarkerFamily& family = marker_family(board.family);
   const int marker_px = family.grid_cells() * px_per_cell;
+  // Checked in floating point before anything is rounded to int: a marker tiny beside its square
+  // would overflow it.
+  const double square_px_estimate = marker_px * board.square_m / board.marker_m;
+  const double pixels_estimate = (board.squares_x + 2 * margin_squares) * square_px_estimate *
+                                 (board.squares_y + 2 * margin_squares) * square_px_estimate;
+  require(pixels_estimate <= kMaxImagePixels,
+          "its print of about " + std::to_string(pixels_estimate * 1e-6) +
+              " megapixels is above the limit of " + std::to_string(kMaxImagePixels * 1e-6) +
+              "; make the marker larger beside the square or px_per_cell smaller");
   // The square as near as whole pixels allow with (square - marker) even: the marker centred.
-  int square_px = static_cast<int>(std::lround(marker_px * board.square_m / board.marker_m));
+  int square_px = static_cast<int>(std::lround(square_px_estimate));
   if ((square_px - marker_px) % 2 != 0) ++square_px;
   const int inset_px = (square_px - marker_px) / 2;
   const int margin_px = static_cast<int>(std::lround(margin_squares * square_px));

@@ -17,8 +17,10 @@
 namespace waymark {
 
 struct CharucoBoardSpec {
-  int squares_x = 5;  // squares per row, >= 2
-  int squares_y = 7;  // squares per column, >= 2
+  // Most squares a side: as many as a checkerboard's corners (Checkerboard::kMaxCornersPerSide).
+  static constexpr int kMaxSquaresPerSide = 256;
+  int squares_x = 5;  // squares per row, 2..kMaxSquaresPerSide
+  int squares_y = 7;  // squares per column, 2..kMaxSquaresPerSide
   double square_m = 0.04;
   // Side of each marker's printed square (family.h), < square_m. OpenCV's tutorial board has
   // 0.02 in 0.04 squares; 0.7..0.8 of the square is common for calibration boards.
@@ -41,7 +43,8 @@ inline constexpr int kCharucoPrintPxPerCell = 6;
 // pixel (0.3 % of the marker at the default resolution); metres_per_pixel makes the marker
 // exactly marker_m. The keypoints are where the markers are drawn: every marker's printed-square
 // corners TL, TR, BR, BL as printed, marker after marker in id order (4 * marker_count()
-// points). Throws InvalidArgument for a bad spec, px_per_cell < 1 or a negative margin.
+// points). Throws InvalidArgument for a bad spec, px_per_cell < 1, a negative margin or an image
+// of more than kMaxImagePixels (core/image_view.h; a marker tiny beside its square).
 TargetPrint print_charuco_board(const CharucoBoardSpec& board,
                                 int px_per_cell = kCharucoPrintPxPerCell,
                                 double margin_squares = 0.5);

@@ -101,6 +101,7 @@ TEST(CharucoPrint, BadSpecsAreRejected) {
     s.squares_x = 10;
     s.squares_y = 11;  // 55 markers
   });
+  rejects([](CharucoBoardSpec& s) { s.marker_m = s.square_m * 1e-4; });  // a 10 GP print
   EXPECT_THROW(print_charuco_board({}, 0), InvalidArgument);
   EXPECT_THROW(print_charuco_board({}, 4, -1), InvalidArgument);
 }

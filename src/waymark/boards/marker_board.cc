@@ -49,6 +49,10 @@ std::vector<MarkerCornersInBoard> grid_markers(const GridBoardSpec& board) {
 }  // namespace
 
 void GridBoardSpec::validate() const {
+  require(markers_x <= kMaxMarkersPerSide && markers_y <= kMaxMarkersPerSide,
+          std::to_string(markers_x) + "x" + std::to_string(markers_y) +
+              " markers is too large: at most " + std::to_string(kMaxMarkersPerSide) +
+              " markers a side");
   require(markers_x >= 1 && markers_y >= 1 && marker_count() >= 2,
           "it needs at least 2 markers, got " + std::to_string(markers_x) + "x" +
               std::to_string(markers_y));

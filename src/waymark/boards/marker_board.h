@@ -25,8 +25,9 @@
 namespace waymark {
 
 struct GridBoardSpec {
-  int markers_x = 5;  // markers per row, >= 1
-  int markers_y = 7;  // markers per column, >= 1; at least 2 markers in all
+  static constexpr int kMaxMarkersPerSide = 256;
+  int markers_x = 5;  // markers per row, 1..kMaxMarkersPerSide
+  int markers_y = 7;  // markers per column, 1..kMaxMarkersPerSide; at least 2 markers in all
   double marker_m = 0.04;
   double gap_m = 0.01;                   // white between neighbouring markers, > 0
   std::string family = "aruco_6x6_250";  // family.h name; it needs marker_count() ids

@@ -51,6 +51,11 @@ TEST(BoardSpec, BadSpecsSayWhatIsWrong) {
   EXPECT_NE(message_of("grid:1x1:40mm:10mm:aruco_4x4_50").find("at least 2 markers"),
             std::string::npos);
   EXPECT_NE(message_of("charuco:5x7:40mm:aruco_6x6_250").find("not 5"), std::string::npos);
+  // Sizes are bounded before anything is counted or drawn (100000^2 would overflow an int).
+  EXPECT_NE(message_of("charuco:100000x100000:40mm:20mm:apriltag_52h13").find("at most 256"),
+            std::string::npos);
+  EXPECT_NE(message_of("grid:100000x100000:40mm:10mm:apriltag_52h13").find("at most 256"),
+            std::string::npos);
   EXPECT_NE(message_of("charuco:5by7:40mm:20mm:aruco_6x6_250").find("COLSxROWS"),
             std::string::npos);
   // Every message names the text and the expected form.
