@@ -1,8 +1,8 @@
-// Target specs, the text after --target and a scene file's `spec:` (boards/target_spec.h,
-// markers/marker_spec.h): the input is the spec text. Each parser must return a target or throw
-// waymark::Error. A marker spec that parses must parse again from its describe() to the same
-// marker (a family spec, marker:FAMILY:SIDE, to the same family), since records and messages
-// quote that text for the user to paste back. Every spec is also printed
+// Target specs, the text after --target and a scene file's `spec:` (boards/target_spec.h with
+// the charuco: and grid: boards, markers/marker_spec.h): the input is the spec text. Each parser
+// must return a target or throw waymark::Error. A marker spec that parses must parse again from its
+// describe() to the same marker (a family spec, marker:FAMILY:SIDE, to the same family), since
+// records and messages quote that text for the user to paste back. Every spec is also printed
 // (sim/target_print_from_spec.h), as `waymark render` does.
 
 #include <cmath>
@@ -24,6 +24,15 @@ void parse_checkerboard(std::string_view text) {
     const waymark::Checkerboard board = waymark::parse_checkerboard_spec(text);
     waymark::fuzz::check(board.square_m() > 0 && std::isfinite(board.square_m()),
                          "a checkerboard's square is a positive length");
+  } catch (const waymark::Error&) {
+  }
+}
+
+void parse_board(std::string_view text) {
+  try {
+    const waymark::BoardSpec board = waymark::parse_board_spec(text);
+    waymark::fuzz::check(!waymark::marker_corners_in_board(board).empty(),
+                         "a board that parses has markers");
   } catch (const waymark::Error&) {
   }
 }
@@ -69,6 +78,7 @@ void print_target(std::string_view text) {
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   const std::string_view text(reinterpret_cast<const char*>(data), size);
   parse_checkerboard(text);
+  parse_board(text);
   parse_marker(text);
   parse_marker_family(text);
   print_target(text);
