@@ -2,12 +2,10 @@
 
 #include <waymark/io/result_writer.h>
 
+#include "json_arrays.h"
+
 namespace waymark::cli {
 namespace {
-
-nlohmann::json to_array(const Eigen::Vector2d& v) { return {v.x(), v.y()}; }
-nlohmann::json to_array(const Eigen::Vector3d& v) { return {v.x(), v.y(), v.z()}; }
-nlohmann::json to_array(const Eigen::Vector4d& v) { return {v[0], v[1], v[2], v[3]}; }
 
 constexpr const char* kPoseColumns[] = {"rvec_x",
                                         "rvec_y",

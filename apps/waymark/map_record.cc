@@ -4,6 +4,8 @@
 
 #include <waymark/io/result_writer.h>
 
+#include "json_arrays.h"
+
 namespace waymark::cli {
 namespace {
 
@@ -47,9 +49,6 @@ constexpr const char* kMarkerColumns[] = {"family",
                                           "bottom_left_x_px",
                                           "bottom_left_y_px",
                                           "error"};
-
-nlohmann::json to_array(const Eigen::Vector3d& v) { return {v.x(), v.y(), v.z()}; }
-nlohmann::json to_array(const Eigen::Vector4d& v) { return {v[0], v[1], v[2], v[3]}; }
 
 nlohmann::json corners_json(const MarkerDetection& m) {
   nlohmann::json corners = nlohmann::json::array();

@@ -5,6 +5,8 @@
 
 #include <waymark/io/result_writer.h>
 
+#include "json_arrays.h"
+
 namespace waymark::cli {
 namespace {
 
@@ -41,9 +43,6 @@ constexpr const char* kPoseColumns[] = {"rvec_x",
                                         "sigma_y_deg",
                                         "sigma_z_deg",
                                         "corner_sigma_px"};
-
-nlohmann::json to_array(const Eigen::Vector3d& v) { return {v.x(), v.y(), v.z()}; }
-nlohmann::json to_array(const Eigen::Vector4d& v) { return {v[0], v[1], v[2], v[3]}; }
 
 void add_pose(nlohmann::json& marker, const MarkerPose& pose) {
   const Rigid3& best = pose.best.camera_from_marker;
