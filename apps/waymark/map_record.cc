@@ -5,36 +5,23 @@
 #include <waymark/io/result_writer.h>
 
 #include "json_arrays.h"
+#include "pose_fields.h"
 
 namespace waymark::cli {
 namespace {
 
 constexpr const char* kFrameColumns[] = {"frame",    "source",    "time_s",
                                          "detected", "detect_ms", "solve_ms"};
-constexpr const char* kPoseColumns[] = {"rvec_x",
-                                        "rvec_y",
-                                        "rvec_z",
-                                        "tvec_x_m",
-                                        "tvec_y_m",
-                                        "tvec_z_m",
-                                        "quaternion_w",
-                                        "quaternion_x",
-                                        "quaternion_y",
-                                        "quaternion_z",
-                                        "distance_m",
-                                        "camera_in_map_x_m",
-                                        "camera_in_map_y_m",
-                                        "camera_in_map_z_m",
-                                        "reprojection_rms_px",
-                                        "ambiguous",
-                                        "sigma_x_mm",
-                                        "sigma_y_mm",
-                                        "sigma_z_mm",
-                                        "sigma_along_ray_mm",
-                                        "sigma_x_deg",
-                                        "sigma_y_deg",
-                                        "sigma_z_deg",
-                                        "corner_sigma_px"};
+// The joint pose's columns, after the frame's.
+std::vector<std::string> pose_columns() {
+  std::vector<std::string> columns = transform_columns();
+  for (const char* name : {"distance_m", "camera_in_map_x_m", "camera_in_map_y_m",
+                           "camera_in_map_z_m", "reprojection_rms_px", "ambiguous"}) {
+    columns.emplace_back(name);
+  }
+  append_columns(columns, sigma_columns());
+  return columns;
+}
 constexpr const char* kMarkerColumns[] = {"family",
                                           "id",
                                           "status",
@@ -78,39 +65,28 @@ nlohmann::json fits_json(const std::vector<MapMarkerFit>& fits,
 nlohmann::json pose_json(const MapPose& pose, const std::vector<MarkerDetection>& markers) {
   const Rigid3& camera_from_map = pose.camera_from_map;
   const Rigid3 map_from_camera = camera_from_map.inverse();
-  return {{"rvec", to_array(camera_from_map.rvec())},
-          {"tvec_m", to_array(camera_from_map.translation_m())},
-          {"quaternion_wxyz", to_array(camera_from_map.quaternion_wxyz())},
-          {"distance_m", camera_from_map.translation_m().norm()},
-          {"camera_in_map_m", to_array(map_from_camera.translation_m())},
-          {"camera_quaternion_wxyz_in_map", to_array(map_from_camera.quaternion_wxyz())},
-          {"reprojection_rms_px", pose.reprojection_rms_px},
-          {"ambiguous", pose.ambiguous},
-          {"sigma_mm", to_array(pose.sigma.translation_mm)},
-          {"sigma_along_ray_mm", pose.sigma.along_ray_mm},
-          {"sigma_deg", to_array(pose.sigma.rotation_deg)},
-          {"corner_sigma_px", pose.corner_sigma_px},
-          {"markers_used", fits_json(pose.used, markers)},
-          {"markers_rejected", fits_json(pose.rejected, markers)}};
+  nlohmann::json out = {
+      {"distance_m", camera_from_map.translation_m().norm()},
+      {"camera_in_map_m", to_array(map_from_camera.translation_m())},
+      {"camera_quaternion_wxyz_in_map", to_array(map_from_camera.quaternion_wxyz())},
+      {"reprojection_rms_px", pose.reprojection_rms_px},
+      {"ambiguous", pose.ambiguous},
+      {"markers_used", fits_json(pose.used, markers)},
+      {"markers_rejected", fits_json(pose.rejected, markers)}};
+  add_transform(out, camera_from_map);
+  add_sigma(out, pose.sigma, pose.corner_sigma_px);
+  return out;
 }
 
 std::vector<std::string> pose_cells(const MapPose& pose) {
   std::vector<std::string> cells;
-  const auto numbers = [&](const auto& values) {
-    for (double v : values) cells.push_back(csv_number(v));
-  };
   const Rigid3& camera_from_map = pose.camera_from_map;
-  numbers(camera_from_map.rvec());
-  numbers(camera_from_map.translation_m());
-  numbers(camera_from_map.quaternion_wxyz());
+  append_transform_cells(cells, camera_from_map);
   cells.push_back(csv_number(camera_from_map.translation_m().norm()));
-  numbers(camera_from_map.inverse().translation_m());
+  append_numbers(cells, camera_from_map.inverse().translation_m());
   cells.push_back(csv_number(pose.reprojection_rms_px));
   cells.push_back(pose.ambiguous ? "true" : "false");
-  numbers(pose.sigma.translation_mm);
-  cells.push_back(csv_number(pose.sigma.along_ray_mm));
-  numbers(pose.sigma.rotation_deg);
-  cells.push_back(csv_number(pose.corner_sigma_px));
+  append_sigma_cells(cells, pose.sigma, pose.corner_sigma_px);
   return cells;
 }
 
@@ -146,7 +122,7 @@ std::vector<std::string> marker_cells(const MapFrameReport& report, std::size_t 
 
 std::vector<std::string> map_csv_header() {
   std::vector<std::string> header(std::begin(kFrameColumns), std::end(kFrameColumns));
-  header.insert(header.end(), std::begin(kPoseColumns), std::end(kPoseColumns));
+  append_columns(header, pose_columns());
   header.insert(header.end(), std::begin(kMarkerColumns), std::end(kMarkerColumns));
   return header;
 }
@@ -158,7 +134,7 @@ std::vector<std::vector<std::string>> map_csv_rows(const MapFrameReport& report,
       csv_number(report.time_s),    report.pose ? "true" : "false",
       csv_number(report.detect_ms), csv_number(report.solve_ms)};
   std::vector<std::string> pose =
-      report.pose ? pose_cells(*report.pose) : std::vector<std::string>(std::size(kPoseColumns));
+      report.pose ? pose_cells(*report.pose) : std::vector<std::string>(pose_columns().size());
   frame_cells.insert(frame_cells.end(), pose.begin(), pose.end());
   std::vector<std::vector<std::string>> rows;
   if (report.markers.empty()) {

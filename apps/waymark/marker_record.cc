@@ -6,6 +6,7 @@
 #include <waymark/io/result_writer.h>
 
 #include "json_arrays.h"
+#include "pose_fields.h"
 
 namespace waymark::cli {
 namespace {
@@ -13,43 +14,24 @@ namespace {
 constexpr std::string_view kCornerNames[] = {"top_left", "top_right", "bottom_right",
                                              "bottom_left"};
 
-constexpr const char* kPoseColumns[] = {"rvec_x",
-                                        "rvec_y",
-                                        "rvec_z",
-                                        "tvec_x_m",
-                                        "tvec_y_m",
-                                        "tvec_z_m",
-                                        "quaternion_w",
-                                        "quaternion_x",
-                                        "quaternion_y",
-                                        "quaternion_z",
-                                        "distance_m",
-                                        "reprojection_rms_px",
-                                        "alternative_rvec_x",
-                                        "alternative_rvec_y",
-                                        "alternative_rvec_z",
-                                        "alternative_tvec_x_m",
-                                        "alternative_tvec_y_m",
-                                        "alternative_tvec_z_m",
-                                        "alternative_reprojection_rms_px",
-                                        "alternative_refined",
-                                        "ambiguous",
-                                        "ambiguity_ratio",
-                                        "sigma_x_mm",
-                                        "sigma_y_mm",
-                                        "sigma_z_mm",
-                                        "sigma_along_ray_mm",
-                                        "sigma_x_deg",
-                                        "sigma_y_deg",
-                                        "sigma_z_deg",
-                                        "corner_sigma_px"};
+// The pose's columns, after the frame's and before the corners.
+std::vector<std::string> pose_columns() {
+  std::vector<std::string> columns = transform_columns();
+  for (const char* name :
+       {"distance_m", "reprojection_rms_px", "alternative_rvec_x", "alternative_rvec_y",
+        "alternative_rvec_z", "alternative_tvec_x_m", "alternative_tvec_y_m",
+        "alternative_tvec_z_m", "alternative_reprojection_rms_px", "alternative_refined",
+        "ambiguous", "ambiguity_ratio"}) {
+    columns.emplace_back(name);
+  }
+  append_columns(columns, sigma_columns());
+  return columns;
+}
 
 void add_pose(nlohmann::json& marker, const MarkerPose& pose) {
   const Rigid3& best = pose.best.camera_from_marker;
   const Rigid3& other = pose.alternative.camera_from_marker;
-  marker["rvec"] = to_array(best.rvec());
-  marker["tvec_m"] = to_array(best.translation_m());
-  marker["quaternion_wxyz"] = to_array(best.quaternion_wxyz());
+  add_transform(marker, best);
   marker["distance_m"] = best.translation_m().norm();
   marker["reprojection_rms_px"] = pose.best.reprojection_rms_px;
   marker["alternative"] = {{"rvec", to_array(other.rvec())},
@@ -58,33 +40,22 @@ void add_pose(nlohmann::json& marker, const MarkerPose& pose) {
                            {"refined", pose.alternative_refined}};
   marker["ambiguous"] = pose.ambiguous;
   marker["ambiguity_ratio"] = pose.ambiguity_ratio;
-  marker["sigma_mm"] = to_array(pose.sigma.translation_mm);
-  marker["sigma_along_ray_mm"] = pose.sigma.along_ray_mm;
-  marker["sigma_deg"] = to_array(pose.sigma.rotation_deg);
-  marker["corner_sigma_px"] = pose.corner_sigma_px;
+  add_sigma(marker, pose.sigma, pose.corner_sigma_px);
 }
 
 void append_pose_cells(std::vector<std::string>& row, const MarkerPose& pose) {
-  const auto numbers = [&](const auto& values) {
-    for (double v : values) row.push_back(csv_number(v));
-  };
   const Rigid3& best = pose.best.camera_from_marker;
   const Rigid3& other = pose.alternative.camera_from_marker;
-  numbers(best.rvec());
-  numbers(best.translation_m());
-  numbers(best.quaternion_wxyz());
+  append_transform_cells(row, best);
   row.push_back(csv_number(best.translation_m().norm()));
   row.push_back(csv_number(pose.best.reprojection_rms_px));
-  numbers(other.rvec());
-  numbers(other.translation_m());
+  append_numbers(row, other.rvec());
+  append_numbers(row, other.translation_m());
   row.push_back(csv_number(pose.alternative.reprojection_rms_px));
   row.push_back(pose.alternative_refined ? "true" : "false");
   row.push_back(pose.ambiguous ? "true" : "false");
   row.push_back(csv_number(pose.ambiguity_ratio));
-  numbers(pose.sigma.translation_mm);
-  row.push_back(csv_number(pose.sigma.along_ray_mm));
-  numbers(pose.sigma.rotation_deg);
-  row.push_back(csv_number(pose.corner_sigma_px));
+  append_sigma_cells(row, pose.sigma, pose.corner_sigma_px);
 }
 
 }  // namespace
@@ -116,7 +87,7 @@ std::vector<std::string> marker_csv_header(bool with_pose) {
                                      "family", "id",     "hamming", "margin"};
   if (with_pose) {
     header.insert(header.begin() + 5, "solve_ms");
-    header.insert(header.end(), std::begin(kPoseColumns), std::end(kPoseColumns));
+    append_columns(header, pose_columns());
   }
   for (const std::string_view corner : kCornerNames) {
     header.push_back(std::string(corner) + "_x_px");
