@@ -5,6 +5,7 @@ waymark_add_module(detect
           internal/blurred_cells.cc
           internal/cell_decoding.cc
           internal/cell_sampling.cc
+          internal/claimed_markers.cc
           internal/contour_hull.cc
           internal/edge_refinement.cc
           internal/grey_levels.cc

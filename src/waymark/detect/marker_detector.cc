@@ -11,6 +11,7 @@
 #include <waymark/core/error.h>
 #include <waymark/core/homography.h>
 #include <waymark/detect/internal/cell_decoding.h>
+#include <waymark/detect/internal/claimed_markers.h>
 #include <waymark/detect/internal/edge_refinement.h>
 #include <waymark/detect/internal/grid_check.h>
 #include <waymark/detect/internal/noise.h>
@@ -63,6 +64,7 @@ struct Layout {
 struct Found {
   MarkerDetection detection;
   std::size_t family_index = 0;
+  Homography grid_to_image;  // the grid's own orientation (before the code's rotation)
   Eigen::Vector2d centre_px;
   double side_px = 0;
 };
@@ -85,6 +87,11 @@ double mean_side(const Quad& quad) {
   for (int k = 0; k < 4; ++k) sum += (quad[k] - quad[(k + 1) % 4]).norm();
   return sum / 4;
 }
+
+// Quads are read in tiers of sizes within this ratio of the tier's largest (MarkerDetector::detect):
+// the quads within a marker's cells are at most half its side (a cell group of a 6x6 grid and
+// more), so that a marker and the quads inside it fall into different tiers.
+constexpr double kTierSideRatio = 0.6;
 
 // By default neither the correction nor the uncertain cells of a reading may let more random
 // codes than this decode (max_bit_errors).
@@ -263,6 +270,7 @@ std::optional<Found> MarkerDetector::Impl::read_quad(const cv::Mat& gray,
       if (mean_side(printed) < options.min_side_px) continue;
       Found found;
       found.family_index = index;
+      found.grid_to_image = fitted;
       found.detection.family = &decoders[index].family();
       found.detection.id = decoded->match.id;
       found.detection.corners_px = marker_corners_from_quad(printed, decoded->match.rotation);
@@ -315,21 +323,48 @@ std::vector<MarkerDetection> MarkerDetector::detect(const GrayImageView& image) 
   const std::vector<internal::QuadCandidate> candidates =
       internal::find_quad_candidates(searched, impl_->search);
 
+  // Larger quads first, in tiers of similar size: a quad within the cells of a marker read in an
+  // earlier tier is not read (claimed_markers.h). Within a tier the quads are read independently,
+  // in parallel when there are many; the tiers keep the result independent of the thread count.
+  std::vector<std::size_t> order(candidates.size());
+  std::vector<double> sides(candidates.size());
+  for (std::size_t i = 0; i < candidates.size(); ++i) {
+    order[i] = i;
+    sides[i] = mean_side(candidates[i].corners_px);
+  }
+  std::stable_sort(order.begin(), order.end(),
+                   [&](std::size_t a, std::size_t b) { return sides[a] > sides[b]; });
   std::vector<std::optional<Found>> results(candidates.size());
-  auto work = [&](std::size_t first, std::size_t step) {
-    for (std::size_t i = first; i < candidates.size(); i += step) {
-      results[i] = impl_->read_quad(gray, candidates[i], noise_grey);
+  internal::ClaimedMarkers claimed;
+  std::vector<std::size_t> tier;
+  for (std::size_t start = 0; start < order.size();) {
+    std::size_t end = start;
+    while (end < order.size() && sides[order[end]] >= kTierSideRatio * sides[order[start]]) ++end;
+    tier.clear();
+    for (std::size_t k = start; k < end; ++k) {
+      if (claimed.empty() || !claimed.covers(candidates[order[k]].corners_px)) {
+        tier.push_back(order[k]);
+      }
     }
-  };
-  const std::size_t threads = std::min<std::size_t>(
-      static_cast<std::size_t>(opts.threads), std::max<std::size_t>(1, candidates.size() / 16));
-  if (threads <= 1) {
-    work(0, 1);
-  } else {
-    std::vector<std::thread> pool;
-    for (std::size_t t = 1; t < threads; ++t) pool.emplace_back(work, t, threads);
-    work(0, threads);
-    for (std::thread& thread : pool) thread.join();
+    auto work = [&](std::size_t first, std::size_t step) {
+      for (std::size_t k = first; k < tier.size(); k += step) {
+        results[tier[k]] = impl_->read_quad(gray, candidates[tier[k]], noise_grey);
+      }
+    };
+    const std::size_t threads = std::min<std::size_t>(
+        static_cast<std::size_t>(opts.threads), std::max<std::size_t>(1, tier.size() / 16));
+    if (threads <= 1) {
+      work(0, 1);
+    } else {
+      std::vector<std::thread> pool;
+      for (std::size_t t = 1; t < threads; ++t) pool.emplace_back(work, t, threads);
+      work(0, threads);
+      for (std::thread& thread : pool) thread.join();
+    }
+    for (std::size_t i : tier) {
+      if (results[i]) claimed.add(*results[i]->detection.family, results[i]->grid_to_image);
+    }
+    start = end;
   }
 
   // One marker can be read from several boundaries (a reversed border's ring gives two); keep the
