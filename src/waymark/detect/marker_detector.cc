@@ -40,6 +40,11 @@ constexpr double kPatternFitMaxShiftCells = 0.6;
 // under half a cell), and reported only once the pattern fit has placed its grid.
 constexpr double kTinyBorderCellPx = 2.0;
 
+// Cells of this size (px) and more are read from the edge refinement's first pass when the pattern
+// fit will place the grid; smaller ones need the second pass's corners to read (bench/markers
+// side_10_14 lost one marker of 32 read from the first pass).
+constexpr double kLocatedReadMinCellPx = 3;
+
 // Cells smaller than this (px) are read again through a fitted blur when the threshold reads them
 // near an id but cannot trust the reading (cell_decoding.h). A soft focus of sigma 1..1.4 px, as in
 // phone photos of printed ChArUco boards (cells of about 3 px), leaves isolated cells too faint for
@@ -203,14 +208,34 @@ std::optional<Found> MarkerDetector::Impl::read_quad(const cv::Mat& gray,
   std::optional<Found> best;
   for (const Layout& layout : layouts) {
     if (layout.dark_inside != quad.dark_inside) continue;
+    const double o = layout.border_offset;
+    const double e = layout.border_offset + layout.border_side;
+    auto grid_to_image_of = [&](const Quad& corners) {
+      return Homography::from_points({Eigen::Vector2d(o, o), Eigen::Vector2d(e, o),
+                                      Eigen::Vector2d(e, e), Eigen::Vector2d(o, e)},
+                                     corners);
+    };
+    auto pattern_fit_applies = [&](const Quad& corners) {
+      return options.refine_corners && options.refine_from_pattern &&
+             mean_side(corners) * layout.cells / layout.border_side < kPatternFitMaxSidePx;
+    };
+    // The segmentation places sides to about a searched pixel.
+    const double max_shift_px = 1.5 * options.decimation;
     Quad corners = quad.corners_px;
     // Whether the corners are still the segmentation's (see kTinyBorderCellPx).
     bool unrefined = false;
+    // Whether the corners are the edge refinement's first pass only: its second pass is left until
+    // the pattern fit has failed, as a fit that succeeds replaces the corners anyway.
+    bool located_only = false;
     if (options.refine_corners) {
-      // The segmentation places sides to about a searched pixel.
-      const double max_shift_px = 1.5 * options.decimation;
-      const std::optional<Quad> refined =
-          internal::refine_quad(gray, corners, quad.dark_inside, layout.border_side, max_shift_px);
+      std::optional<Quad> refined = internal::locate_quad(gray, corners, quad.dark_inside,
+                                                          layout.border_side, max_shift_px);
+      located_only = refined && pattern_fit_applies(*refined) &&
+                     mean_side(*refined) / layout.border_side >= kLocatedReadMinCellPx;
+      if (refined && !located_only) {
+        refined = internal::finish_quad(gray, *refined, quad.corners_px, quad.dark_inside,
+                                        layout.border_side, max_shift_px);
+      }
       if (refined) {
         corners = *refined;
       } else if (options.refine_from_pattern &&
@@ -220,12 +245,9 @@ std::optional<Found> MarkerDetector::Impl::read_quad(const cv::Mat& gray,
         continue;
       }
     }
-    const double o = layout.border_offset;
-    const double e = layout.border_offset + layout.border_side;
-    const std::optional<Homography> grid_to_image =
-        Homography::from_points({Eigen::Vector2d(o, o), Eigen::Vector2d(e, o),
-                                 Eigen::Vector2d(e, e), Eigen::Vector2d(o, e)},
-                                corners);
+    // The second pass's corners once computed (nullopt inside when it failed).
+    std::optional<std::optional<Quad>> finished;
+    const std::optional<Homography> grid_to_image = grid_to_image_of(corners);
     if (!grid_to_image) continue;
     const std::optional<internal::CellGreys> greys =
         internal::sample_cells(gray, *grid_to_image, layout.cells, layout.quiet_ring);
@@ -248,8 +270,7 @@ std::optional<Found> MarkerDetector::Impl::read_quad(const cv::Mat& gray,
       Homography fitted = *grid_to_image;
       bool pattern_fitted = false;
       bool pattern_confirmed = false;
-      if (options.refine_corners && options.refine_from_pattern &&
-          mean_side(corners) * layout.cells / layout.border_side < kPatternFitMaxSidePx) {
+      if (pattern_fit_applies(corners)) {
         const std::optional<internal::PatternFit> fit = internal::refine_pattern(
             gray, *grid_to_image, family, sampled_code, kPatternFitMaxShiftCells, noise_grey,
             decoded->blur_sigma_cells * cell_px,
@@ -262,6 +283,16 @@ std::optional<Found> MarkerDetector::Impl::read_quad(const cv::Mat& gray,
       }
       if ((unrefined && !pattern_fitted) || (decoded->through_blur && !pattern_confirmed)) {
         continue;
+      }
+      if (located_only && !pattern_fitted) {
+        if (!finished) {
+          finished = internal::finish_quad(gray, corners, quad.corners_px, quad.dark_inside,
+                                           layout.border_side, max_shift_px);
+        }
+        const std::optional<Homography> finished_grid =
+            *finished ? grid_to_image_of(**finished) : std::nullopt;
+        if (!finished_grid) continue;
+        fitted = *finished_grid;
       }
       const Quad printed = fitted.map_square(layout.cells);
       // The search finds quads down to the smallest border square of any configured family, so a

@@ -34,4 +34,13 @@ namespace waymark::internal {
 std::optional<Quad> refine_quad(const cv::Mat& gray, const Quad& quad, bool dark_inside,
                                 int border_cells, double max_shift_px);
 
+// refine_quad()'s two passes apart, for a caller that replaces the second pass's result anyway
+// when a later fit succeeds (the marker detector's pattern fit): locate_quad() is the first pass
+// (nullopt as refine_quad() for it), finish_quad() the second about its result `located`, checked
+// against the input `quad` as refine_quad() checks. refine_quad() is the one after the other.
+std::optional<Quad> locate_quad(const cv::Mat& gray, const Quad& quad, bool dark_inside,
+                                int border_cells, double max_shift_px);
+std::optional<Quad> finish_quad(const cv::Mat& gray, const Quad& located, const Quad& quad,
+                                bool dark_inside, int border_cells, double max_shift_px);
+
 }  // namespace waymark::internal

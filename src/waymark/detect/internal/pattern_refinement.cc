@@ -70,6 +70,26 @@ constexpr double kMaxRelativeRms = 0.2;
 // px fitted under 20 px only, 0.068 fitted up to 60 px).
 constexpr double kMaxNoiseRms = 3.0;
 constexpr double kModelRelativeRms = 0.02;
+// The largest root mean square residual a fit is kept with (refine_pattern()): one that explains
+// the pixels to the noise, or to `confirming_fraction` of the contrast where a reading asks for
+// confirmation only (pattern_refinement.h).
+struct Acceptance {
+  double noise_grey = 0;
+  double confirming_fraction = 0;
+  double explaining_rms(double contrast) const {
+    return std::min(kMaxRelativeRms * contrast, kMaxNoiseRms * noise_grey + kModelRelativeRms * contrast);
+  }
+  double max_rms(double contrast) const {
+    return std::max(explaining_rms(contrast), confirming_fraction * contrast);
+  }
+};
+// A fit whose residual is still above that after its first step does not get under it in the
+// steps left, and is given up there: on bench/markers at 640x480 every fit kept was under 0.75 of
+// its limit after one step, every fit refused still above 1.17 (ViSP's renders and photo, soft
+// ChArUco prints: a model mismatch of about 3 % of the contrast on noise-free pixels).
+constexpr int kStepsToReachLimit = 1;
+constexpr double kGiveUpLimitFactor = 1.3;
+
 // Fewer pixels than this cannot pin the 11 parameters and the planes down.
 constexpr std::size_t kMinPixels = 40;
 
@@ -594,7 +614,8 @@ struct Pass {
 // than kConvergedPx; the converged pass, or nullopt when the fit does not converge or does not
 // lower the start's cost. `start_rms` gets the start's root mean square residual.
 std::optional<Pass> minimise(Fit& fit, int cells, const Eigen::Matrix3d& start_image_to_grid,
-                             double start_sigma_px, double& start_rms) {
+                             double start_sigma_px, const Acceptance& acceptance,
+                             double& start_rms) {
   auto run = [&fit](Pass& pass) {
     if (!fit.shade(pass.image_to_grid, pass.sigma_px, pass.shades) ||
         !fit.solve_light(pass.shades, pass.light) || std::abs(pass.light(3)) < 1) {
@@ -624,6 +645,7 @@ std::optional<Pass> minimise(Fit& fit, int cells, const Eigen::Matrix3d& start_i
   start_rms = std::sqrt(current.squared_sum / fit.size());
 
   double damping = kStartDamping;
+  int steps = 0;  // accepted
   bool converged = false;
   bool improved = false;
   Pass trial;
@@ -651,6 +673,12 @@ std::optional<Pass> minimise(Fit& fit, int cells, const Eigen::Matrix3d& start_i
       std::swap(current, trial);
       damping = std::max(1e-7, 0.3 * damping);
       improved = true;
+      ++steps;
+      if (steps >= kStepsToReachLimit &&
+          std::sqrt(current.squared_sum / fit.size()) >
+              kGiveUpLimitFactor * acceptance.max_rms(std::abs(current.light(3)))) {
+        return std::nullopt;
+      }
       converged = moved < kConvergedPx;
       if (!converged) linearise(current);
     } else {
@@ -685,19 +713,16 @@ std::optional<PatternFit> refine_pattern(const cv::Mat& gray, const Homography& 
   }
   start_sigma_px = std::clamp(start_sigma_px, kMinSigmaPx, kMaxSigmaPx);
   Fit fit(pattern, cells, std::move(pixels));
+  const Acceptance acceptance{noise_grey, confirming_rms_fraction};
   double rms_before = 0;
   const std::optional<Pass> fitted =
-      minimise(fit, cells, start_image_to_grid, start_sigma_px, rms_before);
+      minimise(fit, cells, start_image_to_grid, start_sigma_px, acceptance, rms_before);
   if (!fitted) return std::nullopt;
 
   const double contrast = std::abs(fitted->light(3));
   const double rms_after = std::sqrt(fitted->squared_sum / fit.size());
-  const bool explains_to_noise =
-      rms_after <= kMaxRelativeRms * contrast &&
-      rms_after <= kMaxNoiseRms * noise_grey + kModelRelativeRms * contrast;
-  if (!explains_to_noise && !(rms_after <= confirming_rms_fraction * contrast)) {
-    return std::nullopt;
-  }
+  const bool explains_to_noise = rms_after <= acceptance.explaining_rms(contrast);
+  if (!(rms_after <= acceptance.max_rms(contrast))) return std::nullopt;
   if (!(max_distance(fitted->corners, square.corners) <= max_corner_shift_cells * square.cell_px)) {
     return std::nullopt;
   }
