@@ -93,9 +93,10 @@ double mean_side(const Quad& quad) {
   return sum / 4;
 }
 
-// Quads are read in tiers of sizes within this ratio of the tier's largest (MarkerDetector::detect):
-// the quads within a marker's cells are at most half its side (a cell group of a 6x6 grid and
-// more), so that a marker and the quads inside it fall into different tiers.
+// Quads are read in tiers of sizes within this ratio of the tier's largest
+// (MarkerDetector::detect): the quads within a marker's cells are at most half its side (a cell
+// group of a 6x6 grid and more), so that a marker and the quads inside it fall into different
+// tiers.
 constexpr double kTierSideRatio = 0.6;
 
 // By default neither the correction nor the uncertain cells of a reading may let more random
@@ -228,8 +229,8 @@ std::optional<Found> MarkerDetector::Impl::read_quad(const cv::Mat& gray,
     // the pattern fit has failed, as a fit that succeeds replaces the corners anyway.
     bool located_only = false;
     if (options.refine_corners) {
-      std::optional<Quad> refined = internal::locate_quad(gray, corners, quad.dark_inside,
-                                                          layout.border_side, max_shift_px);
+      std::optional<Quad> refined =
+          internal::locate_quad(gray, corners, quad.dark_inside, layout.border_side, max_shift_px);
       located_only = refined && pattern_fit_applies(*refined) &&
                      mean_side(*refined) / layout.border_side >= kLocatedReadMinCellPx;
       if (refined && !located_only) {
@@ -382,8 +383,8 @@ std::vector<MarkerDetection> MarkerDetector::detect(const GrayImageView& image) 
         results[tier[k]] = impl_->read_quad(gray, candidates[tier[k]], noise_grey);
       }
     };
-    const std::size_t threads = std::min<std::size_t>(
-        static_cast<std::size_t>(opts.threads), std::max<std::size_t>(1, tier.size() / 16));
+    const std::size_t threads = std::min<std::size_t>(static_cast<std::size_t>(opts.threads),
+                                                      std::max<std::size_t>(1, tier.size() / 16));
     if (threads <= 1) {
       work(0, 1);
     } else {

@@ -47,8 +47,8 @@ bool ClaimedMarkers::covers(const Quad& quad) const {
       centre += 0.25 * g;
     }
     if (!inside) continue;
-    const MarkerCellKind kind = claimed.family->cell_kind(
-        MarkerCell{static_cast<int>(std::floor(centre.x())), static_cast<int>(std::floor(centre.y()))});
+    const MarkerCellKind kind = claimed.family->cell_kind(MarkerCell{
+        static_cast<int>(std::floor(centre.x())), static_cast<int>(std::floor(centre.y()))});
     if (kind == MarkerCellKind::kData || kind == MarkerCellKind::kWhite) return true;
   }
   return false;

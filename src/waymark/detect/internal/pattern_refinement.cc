@@ -77,7 +77,8 @@ struct Acceptance {
   double noise_grey = 0;
   double confirming_fraction = 0;
   double explaining_rms(double contrast) const {
-    return std::min(kMaxRelativeRms * contrast, kMaxNoiseRms * noise_grey + kModelRelativeRms * contrast);
+    return std::min(kMaxRelativeRms * contrast,
+                    kMaxNoiseRms * noise_grey + kModelRelativeRms * contrast);
   }
   double max_rms(double contrast) const {
     return std::max(explaining_rms(contrast), confirming_fraction * contrast);
