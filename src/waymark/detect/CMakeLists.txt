@@ -5,6 +5,7 @@ waymark_add_module(detect
           internal/blurred_cells.cc
           internal/cell_decoding.cc
           internal/cell_sampling.cc
+          internal/claimed_markers.cc
           internal/contour_hull.cc
           internal/edge_refinement.cc
           internal/grey_levels.cc
@@ -21,6 +22,7 @@ if(WAYMARK_BUILD_TESTS)
   waymark_add_test(detect internal/blob_necks_test.cc)
   waymark_add_test(detect internal/blob_segmentation_test.cc)
   waymark_add_test(detect internal/blurred_cells_test.cc)
+  waymark_add_test(detect internal/claimed_markers_test.cc)
   waymark_add_test(detect internal/contour_hull_test.cc)
   waymark_add_test(detect internal/edge_refinement_test.cc DEPENDS opencv_imgproc)
   waymark_add_test(detect internal/line_fit_test.cc)

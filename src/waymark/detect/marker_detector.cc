@@ -11,6 +11,7 @@
 #include <waymark/core/error.h>
 #include <waymark/core/homography.h>
 #include <waymark/detect/internal/cell_decoding.h>
+#include <waymark/detect/internal/claimed_markers.h>
 #include <waymark/detect/internal/edge_refinement.h>
 #include <waymark/detect/internal/grid_check.h>
 #include <waymark/detect/internal/noise.h>
@@ -39,6 +40,11 @@ constexpr double kPatternFitMaxShiftCells = 0.6;
 // under half a cell), and reported only once the pattern fit has placed its grid.
 constexpr double kTinyBorderCellPx = 2.0;
 
+// Cells of this size (px) and more are read from the edge refinement's first pass when the pattern
+// fit will place the grid; smaller ones need the second pass's corners to read (bench/markers
+// side_10_14 lost one marker of 32 read from the first pass).
+constexpr double kLocatedReadMinCellPx = 3;
+
 // Cells smaller than this (px) are read again through a fitted blur when the threshold reads them
 // near an id but cannot trust the reading (cell_decoding.h). A soft focus of sigma 1..1.4 px, as in
 // phone photos of printed ChArUco boards (cells of about 3 px), leaves isolated cells too faint for
@@ -63,6 +69,7 @@ struct Layout {
 struct Found {
   MarkerDetection detection;
   std::size_t family_index = 0;
+  Homography grid_to_image;  // the grid's own orientation (before the code's rotation)
   Eigen::Vector2d centre_px;
   double side_px = 0;
 };
@@ -85,6 +92,12 @@ double mean_side(const Quad& quad) {
   for (int k = 0; k < 4; ++k) sum += (quad[k] - quad[(k + 1) % 4]).norm();
   return sum / 4;
 }
+
+// Quads are read in tiers of sizes within this ratio of the tier's largest
+// (MarkerDetector::detect): the quads within a marker's cells are at most half its side (a cell
+// group of a 6x6 grid and more), so that a marker and the quads inside it fall into different
+// tiers.
+constexpr double kTierSideRatio = 0.6;
 
 // By default neither the correction nor the uncertain cells of a reading may let more random
 // codes than this decode (max_bit_errors).
@@ -196,14 +209,34 @@ std::optional<Found> MarkerDetector::Impl::read_quad(const cv::Mat& gray,
   std::optional<Found> best;
   for (const Layout& layout : layouts) {
     if (layout.dark_inside != quad.dark_inside) continue;
+    const double o = layout.border_offset;
+    const double e = layout.border_offset + layout.border_side;
+    auto grid_to_image_of = [&](const Quad& corners) {
+      return Homography::from_points({Eigen::Vector2d(o, o), Eigen::Vector2d(e, o),
+                                      Eigen::Vector2d(e, e), Eigen::Vector2d(o, e)},
+                                     corners);
+    };
+    auto pattern_fit_applies = [&](const Quad& corners) {
+      return options.refine_corners && options.refine_from_pattern &&
+             mean_side(corners) * layout.cells / layout.border_side < kPatternFitMaxSidePx;
+    };
+    // The segmentation places sides to about a searched pixel.
+    const double max_shift_px = 1.5 * options.decimation;
     Quad corners = quad.corners_px;
     // Whether the corners are still the segmentation's (see kTinyBorderCellPx).
     bool unrefined = false;
+    // Whether the corners are the edge refinement's first pass only: its second pass is left until
+    // the pattern fit has failed, as a fit that succeeds replaces the corners anyway.
+    bool located_only = false;
     if (options.refine_corners) {
-      // The segmentation places sides to about a searched pixel.
-      const double max_shift_px = 1.5 * options.decimation;
-      const std::optional<Quad> refined =
-          internal::refine_quad(gray, corners, quad.dark_inside, layout.border_side, max_shift_px);
+      std::optional<Quad> refined =
+          internal::locate_quad(gray, corners, quad.dark_inside, layout.border_side, max_shift_px);
+      located_only = refined && pattern_fit_applies(*refined) &&
+                     mean_side(*refined) / layout.border_side >= kLocatedReadMinCellPx;
+      if (refined && !located_only) {
+        refined = internal::finish_quad(gray, *refined, quad.corners_px, quad.dark_inside,
+                                        layout.border_side, max_shift_px);
+      }
       if (refined) {
         corners = *refined;
       } else if (options.refine_from_pattern &&
@@ -213,12 +246,9 @@ std::optional<Found> MarkerDetector::Impl::read_quad(const cv::Mat& gray,
         continue;
       }
     }
-    const double o = layout.border_offset;
-    const double e = layout.border_offset + layout.border_side;
-    const std::optional<Homography> grid_to_image =
-        Homography::from_points({Eigen::Vector2d(o, o), Eigen::Vector2d(e, o),
-                                 Eigen::Vector2d(e, e), Eigen::Vector2d(o, e)},
-                                corners);
+    // The second pass's corners once computed (nullopt inside when it failed).
+    std::optional<std::optional<Quad>> finished;
+    const std::optional<Homography> grid_to_image = grid_to_image_of(corners);
     if (!grid_to_image) continue;
     const std::optional<internal::CellGreys> greys =
         internal::sample_cells(gray, *grid_to_image, layout.cells, layout.quiet_ring);
@@ -241,8 +271,7 @@ std::optional<Found> MarkerDetector::Impl::read_quad(const cv::Mat& gray,
       Homography fitted = *grid_to_image;
       bool pattern_fitted = false;
       bool pattern_confirmed = false;
-      if (options.refine_corners && options.refine_from_pattern &&
-          mean_side(corners) * layout.cells / layout.border_side < kPatternFitMaxSidePx) {
+      if (pattern_fit_applies(corners)) {
         const std::optional<internal::PatternFit> fit = internal::refine_pattern(
             gray, *grid_to_image, family, sampled_code, kPatternFitMaxShiftCells, noise_grey,
             decoded->blur_sigma_cells * cell_px,
@@ -256,6 +285,16 @@ std::optional<Found> MarkerDetector::Impl::read_quad(const cv::Mat& gray,
       if ((unrefined && !pattern_fitted) || (decoded->through_blur && !pattern_confirmed)) {
         continue;
       }
+      if (located_only && !pattern_fitted) {
+        if (!finished) {
+          finished = internal::finish_quad(gray, corners, quad.corners_px, quad.dark_inside,
+                                           layout.border_side, max_shift_px);
+        }
+        const std::optional<Homography> finished_grid =
+            *finished ? grid_to_image_of(**finished) : std::nullopt;
+        if (!finished_grid) continue;
+        fitted = *finished_grid;
+      }
       const Quad printed = fitted.map_square(layout.cells);
       // The search finds quads down to the smallest border square of any configured family, so a
       // pattern inside a larger marker can read as a smaller family's marker below the size
@@ -263,6 +302,7 @@ std::optional<Found> MarkerDetector::Impl::read_quad(const cv::Mat& gray,
       if (mean_side(printed) < options.min_side_px) continue;
       Found found;
       found.family_index = index;
+      found.grid_to_image = fitted;
       found.detection.family = &decoders[index].family();
       found.detection.id = decoded->match.id;
       found.detection.corners_px = marker_corners_from_quad(printed, decoded->match.rotation);
@@ -315,21 +355,48 @@ std::vector<MarkerDetection> MarkerDetector::detect(const GrayImageView& image) 
   const std::vector<internal::QuadCandidate> candidates =
       internal::find_quad_candidates(searched, impl_->search);
 
+  // Larger quads first, in tiers of similar size: a quad within the cells of a marker read in an
+  // earlier tier is not read (claimed_markers.h). Within a tier the quads are read independently,
+  // in parallel when there are many; the tiers keep the result independent of the thread count.
+  std::vector<std::size_t> order(candidates.size());
+  std::vector<double> sides(candidates.size());
+  for (std::size_t i = 0; i < candidates.size(); ++i) {
+    order[i] = i;
+    sides[i] = mean_side(candidates[i].corners_px);
+  }
+  std::stable_sort(order.begin(), order.end(),
+                   [&](std::size_t a, std::size_t b) { return sides[a] > sides[b]; });
   std::vector<std::optional<Found>> results(candidates.size());
-  auto work = [&](std::size_t first, std::size_t step) {
-    for (std::size_t i = first; i < candidates.size(); i += step) {
-      results[i] = impl_->read_quad(gray, candidates[i], noise_grey);
+  internal::ClaimedMarkers claimed;
+  std::vector<std::size_t> tier;
+  for (std::size_t start = 0; start < order.size();) {
+    std::size_t end = start;
+    while (end < order.size() && sides[order[end]] >= kTierSideRatio * sides[order[start]]) ++end;
+    tier.clear();
+    for (std::size_t k = start; k < end; ++k) {
+      if (claimed.empty() || !claimed.covers(candidates[order[k]].corners_px)) {
+        tier.push_back(order[k]);
+      }
     }
-  };
-  const std::size_t threads = std::min<std::size_t>(
-      static_cast<std::size_t>(opts.threads), std::max<std::size_t>(1, candidates.size() / 16));
-  if (threads <= 1) {
-    work(0, 1);
-  } else {
-    std::vector<std::thread> pool;
-    for (std::size_t t = 1; t < threads; ++t) pool.emplace_back(work, t, threads);
-    work(0, threads);
-    for (std::thread& thread : pool) thread.join();
+    auto work = [&](std::size_t first, std::size_t step) {
+      for (std::size_t k = first; k < tier.size(); k += step) {
+        results[tier[k]] = impl_->read_quad(gray, candidates[tier[k]], noise_grey);
+      }
+    };
+    const std::size_t threads = std::min<std::size_t>(static_cast<std::size_t>(opts.threads),
+                                                      std::max<std::size_t>(1, tier.size() / 16));
+    if (threads <= 1) {
+      work(0, 1);
+    } else {
+      std::vector<std::thread> pool;
+      for (std::size_t t = 1; t < threads; ++t) pool.emplace_back(work, t, threads);
+      work(0, threads);
+      for (std::thread& thread : pool) thread.join();
+    }
+    for (std::size_t i : tier) {
+      if (results[i]) claimed.add(*results[i]->detection.family, results[i]->grid_to_image);
+    }
+    start = end;
   }
 
   // One marker can be read from several boundaries (a reversed border's ring gives two); keep the
