@@ -1,15 +1,16 @@
-// waymark calibrate --target checkerboard:COLSxROWS:SQUARE INPUT... -o camera.yml
-// Calibrates the camera's intrinsics from views of a checkerboard: JSON summary on stdout, a
-// readable report and progress on stderr, the camera file (and coverage picture) on disk.
+// waymark calibrate --target checkerboard:COLSxROWS:SQUARE | charuco:... INPUT... -o camera.yml
+// Calibrates the camera's intrinsics from views of a checkerboard or a ChArUco board: JSON summary
+// on stdout, a readable report and progress on stderr, the camera file (and coverage picture) on
+// disk.
 
 #include <iostream>
 #include <memory>
 #include <string>
 #include <vector>
 
-#include <waymark/boards/target_spec.h>
 #include <waymark/calib/calibration_files.h>
 #include <waymark/calib/calibration_report.h>
+#include <waymark/calib/calibration_target.h>
 #include <waymark/io/frame_source.h>
 
 #include "commands.h"
@@ -33,8 +34,8 @@ void add_calibrate_command(CLI::App& app) {
   auto args = std::make_shared<Args>();
   CLI::App* cmd = app.add_subcommand("calibrate",
                                      "Calibrate the camera's intrinsics from images, a video or a "
-                                     "camera's view of a checkerboard");
-  add_checkerboard_target_option(*cmd, args->target);
+                                     "camera's view of a checkerboard or a ChArUco board");
+  add_calibration_target_option(*cmd, args->target);
   add_inputs_option(*cmd, args->inputs);
   cmd->add_option("-o,--output", args->output,
                   "camera file to write (OpenCV FileStorage: .yml, .xml or .json); the coverage "
@@ -50,7 +51,7 @@ void add_calibrate_command(CLI::App& app) {
   cmd->add_flag("--keep-outliers", args->keep_outliers,
                 "keep every view instead of dropping those with outlying reprojection error");
   cmd->callback([args] {
-    const Checkerboard board = parse_checkerboard_spec(args->target);
+    const CalibrationTarget target = parse_calibration_target(args->target);
     require_views_for_cameras(args->inputs, args->views);
     ImageCalibrationOptions options;
     options.max_views = args->views;
@@ -65,7 +66,7 @@ void add_calibrate_command(CLI::App& app) {
     const std::unique_ptr<FrameSource> source = open_frame_source(args->inputs, source_options);
     ProgressLine progress;
     const ImageCalibration calibration = calibrate_and_save(
-        *source, board, options, outputs, [&](const DetectionProgress& p) { progress.show(p); });
+        *source, target, options, outputs, [&](const DetectionProgress& p) { progress.show(p); });
     progress.end();
     write_calibration_report(std::cerr, calibration);
     std::cerr << "wrote " << outputs.camera_file.string() << ", "

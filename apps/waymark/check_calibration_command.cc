@@ -1,4 +1,4 @@
-// waymark check-calibration --camera camera.yml --target checkerboard:COLSxROWS:SQUARE INPUT...
+// waymark check-calibration --camera camera.yml --target checkerboard:... | charuco:... INPUT...
 // Measures a calibration's reprojection error on views it was not fitted to: per view (board
 // pose solved with the intrinsics fixed) and overall. JSON on stdout, a report on stderr.
 
@@ -7,7 +7,7 @@
 #include <string>
 #include <vector>
 
-#include <waymark/boards/target_spec.h>
+#include <waymark/calib/calibration_target.h>
 #include <waymark/calib/check_calibration.h>
 #include <waymark/calib/check_report.h>
 #include <waymark/io/camera_file.h>
@@ -28,17 +28,17 @@ void add_check_calibration_command(CLI::App& app) {
     bool full_precision = false;
   };
   auto args = std::make_shared<Args>();
-  CLI::App* cmd = app.add_subcommand(
-      "check-calibration",
-      "Report a calibration's reprojection error on new images of a checkerboard");
+  CLI::App* cmd = app.add_subcommand("check-calibration",
+                                     "Report a calibration's reprojection error on new images of a "
+                                     "checkerboard or a ChArUco board");
   add_camera_option(*cmd, args->camera_file);
-  add_checkerboard_target_option(*cmd, args->target);
+  add_calibration_target_option(*cmd, args->target);
   add_inputs_option(*cmd, args->inputs);
   add_every_option(*cmd, args->every);
   add_views_option(*cmd, args->views);
   add_full_precision_flag(*cmd, args->full_precision);
   cmd->callback([args] {
-    const Checkerboard board = parse_checkerboard_spec(args->target);
+    const CalibrationTarget target = parse_calibration_target(args->target);
     require_views_for_cameras(args->inputs, args->views);
     const Camera camera = load_camera(args->camera_file);
     FrameSourceOptions source_options;
@@ -46,7 +46,7 @@ void add_check_calibration_command(CLI::App& app) {
     const std::unique_ptr<FrameSource> source = open_frame_source(args->inputs, source_options);
     ProgressLine progress;
     const CalibrationCheck check = check_calibration_images(
-        *source, camera, board, {}, [&](const DetectionProgress& p) { progress.show(p); },
+        *source, camera, target, {}, [&](const DetectionProgress& p) { progress.show(p); },
         args->views);
     progress.end();
     write_calibration_check_report(std::cerr, check);

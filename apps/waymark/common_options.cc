@@ -17,6 +17,15 @@ CLI::Option* add_checkerboard_target_option(CLI::App& cmd, std::string& target, 
   return option;
 }
 
+void add_calibration_target_option(CLI::App& cmd, std::string& target) {
+  cmd.add_option("--target", target,
+                 "checkerboard:COLSxROWS:SQUARE (COLSxROWS inner corners, every one in view), e.g. "
+                 "checkerboard:9x6:25mm, or charuco:COLSxROWS:SQUARE:MARKER:FAMILY (COLSxROWS "
+                 "squares; views may show part of the board), e.g. "
+                 "charuco:5x7:40mm:30mm:aruco_6x6_250")
+      ->required();
+}
+
 void add_camera_option(CLI::App& cmd, std::string& camera_file) {
   cmd.add_option("--camera", camera_file,
                  "camera intrinsics: OpenCV calibration YAML or ROS camera_info YAML")

@@ -47,6 +47,8 @@ inline constexpr const char* kExitCodesHelp =
 // `required` false for commands that can look for other targets instead (detect --family).
 CLI::Option* add_checkerboard_target_option(CLI::App& cmd, std::string& target,
                                             bool required = true);
+// --target for calibrate and check-calibration: a checkerboard or a ChArUco board.
+void add_calibration_target_option(CLI::App& cmd, std::string& target);
 void add_camera_option(CLI::App& cmd, std::string& camera_file);
 void add_inputs_option(CLI::App& cmd, std::vector<std::string>& inputs);
 // --views N: how many views with a board calibrate and check-calibration collect before they stop

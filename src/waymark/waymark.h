@@ -44,6 +44,7 @@
 #include <waymark/print/marker_sheet.h>
 #include <waymark/print/vector_page.h>
 
+#include <waymark/sim/charuco_calibration_views.h>
 #include <waymark/sim/charuco_views.h>
 #include <waymark/sim/checkerboard_views.h>
 #include <waymark/sim/ground_truth_json.h>
@@ -65,6 +66,8 @@
 #include <waymark/calib/calibration_error.h>
 #include <waymark/calib/calibration_files.h>
 #include <waymark/calib/calibration_report.h>
+#include <waymark/calib/calibration_target.h>
+#include <waymark/calib/calibration_view.h>
 #include <waymark/calib/camera_fit.h>
 #include <waymark/calib/check_calibration.h>
 #include <waymark/calib/check_report.h>

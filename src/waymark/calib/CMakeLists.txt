@@ -5,6 +5,8 @@ waymark_add_module(calib
     calibration.cc
     calibration_files.cc
     calibration_report.cc
+    calibration_target.cc
+    calibration_view.cc
     camera_fit.cc
     check_calibration.cc
     check_report.cc
@@ -18,6 +20,7 @@ waymark_add_module(calib
 if(WAYMARK_BUILD_TESTS)
   waymark_add_test(calib camera_fit_test.cc)
   waymark_add_test(calib calibrate_images_test.cc DEPENDS waymark_sim)
+  waymark_add_test(calib calibration_charuco_test.cc DEPENDS waymark_sim)
   waymark_add_test(calib calibration_photos_test.cc)
   waymark_add_test(calib calibration_files_test.cc)
   waymark_add_test(calib calibration_test.cc)

@@ -20,11 +20,11 @@ void ImageCalibrationOptions::validate() const {
   }
 }
 
-ImageCalibration calibrate_detected_views(DetectedViews detected, const Checkerboard& board,
+ImageCalibration calibrate_detected_views(DetectedViews detected,
                                           const ImageCalibrationOptions& options) {
   options.validate();
   CalibrationResult calibration =
-      calibrate(board, detected.views, detected.width_px, detected.height_px, options.calibration);
+      calibrate(detected.views, detected.width_px, detected.height_px, options.calibration);
   std::vector<CalibrationView> kept;
   for (const ViewFit& view : calibration.fit.views) kept.push_back(detected.views[view.view_index]);
   CoverageMap coverage(kept, detected.width_px, detected.height_px, options.coverage_cells_across);
@@ -32,12 +32,12 @@ ImageCalibration calibrate_detected_views(DetectedViews detected, const Checkerb
   return {std::move(detected), std::move(calibration), std::move(coverage), std::move(advice)};
 }
 
-ImageCalibration calibrate_images(FrameSource& source, const Checkerboard& board,
+ImageCalibration calibrate_images(FrameSource& source, const CalibrationTarget& target,
                                   const ImageCalibrationOptions& options,
                                   const DetectionProgressCallback& progress) {
   options.validate();
   return calibrate_detected_views(
-      detect_views(source, board, options.detector, progress, nullptr, options.max_views), board,
+      detect_views(source, target, options.detector, progress, nullptr, options.max_views),
       options);
 }
 

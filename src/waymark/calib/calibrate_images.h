@@ -1,13 +1,12 @@
 #pragma once
-// The whole calibration from frames: detect the board in each (calib/view_detection.h),
+// The whole calibration from frames: detect the target in each (calib/view_detection.h),
 // calibrate (calib/calibration.h), then measure coverage and derive advice.
 
 #include <string>
 #include <vector>
 
-#include <waymark/boards/checkerboard.h>
-#include <waymark/boards/checkerboard_detector.h>
 #include <waymark/calib/calibration.h>
+#include <waymark/calib/calibration_target.h>
 #include <waymark/calib/coverage.h>
 #include <waymark/calib/view_detection.h>
 #include <waymark/io/frame_source.h>
@@ -15,12 +14,12 @@
 namespace waymark {
 
 struct ImageCalibrationOptions {
-  CheckerboardDetectorOptions detector;
+  ViewDetectorOptions detector;
   CalibrationOptions calibration;
   // Cells across the coverage grid (calib/coverage.h). More cells judge coverage more finely
   // and need more views to fill. >= 1, default 8.
   int coverage_cells_across = 8;
-  // Stop reading frames once this many views with a complete board are found (detect_views);
+  // Stop reading frames once this many usable views are found (detect_views);
   // needed for a camera, whose frames never end. 0, the default, reads every frame.
   int max_views = 0;
 
@@ -36,13 +35,13 @@ struct ImageCalibration {
 };
 
 // Throws what detect_views() and calibrate() throw; `progress` may be empty.
-ImageCalibration calibrate_images(FrameSource& source, const Checkerboard& board,
+ImageCalibration calibrate_images(FrameSource& source, const CalibrationTarget& target,
                                   const ImageCalibrationOptions& options,
                                   const DetectionProgressCallback& progress);
 
 // The calibration, coverage and advice of views already detected (what calibrate_images()
 // does after detection).
-ImageCalibration calibrate_detected_views(DetectedViews detected, const Checkerboard& board,
+ImageCalibration calibrate_detected_views(DetectedViews detected,
                                           const ImageCalibrationOptions& options);
 
 }  // namespace waymark

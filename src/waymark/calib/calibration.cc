@@ -18,8 +18,8 @@ void CalibrationOptions::validate() const {
   outliers.validate();
 }
 
-CalibrationResult calibrate(const Checkerboard& board, const std::vector<CalibrationView>& views,
-                            int width_px, int height_px, const CalibrationOptions& options) {
+CalibrationResult calibrate(const std::vector<CalibrationView>& views, int width_px, int height_px,
+                            const CalibrationOptions& options) {
   options.validate();
   if (width_px <= 0 || height_px <= 0) {
     throw InvalidArgument("image size must be positive, got " + std::to_string(width_px) + "x" +
@@ -35,7 +35,7 @@ CalibrationResult calibrate(const Checkerboard& board, const std::vector<Calibra
 
   CalibrationResult result;
   result.views_given = static_cast<int>(views.size());
-  result.fit = fit_camera(board, views, kept, width_px, height_px, options.model);
+  result.fit = fit_camera(views, kept, width_px, height_px, options.model);
   for (int round = 0; round < options.outliers.max_rounds; ++round) {
     const std::vector<RejectedView> outliers = find_outlier_views(result.fit, options.outliers);
     if (outliers.empty()) break;
@@ -44,7 +44,7 @@ CalibrationResult calibrate(const Checkerboard& board, const std::vector<Calibra
       kept.erase(std::find(kept.begin(), kept.end(), outlier.view_index));
       result.rejected.push_back(outlier);
     }
-    result.fit = fit_camera(board, views, kept, width_px, height_px, options.model);
+    result.fit = fit_camera(views, kept, width_px, height_px, options.model);
   }
   return result;
 }

@@ -1,10 +1,9 @@
 #pragma once
-// Intrinsic calibration from views of a checkerboard: fit (calib/camera_fit.h), drop the
+// Intrinsic calibration from views of a planar target: fit (calib/camera_fit.h), drop the
 // outlier views (calib/outlier_rejection.h) and fit again without them.
 
 #include <vector>
 
-#include <waymark/boards/checkerboard.h>
 #include <waymark/calib/camera_fit.h>
 #include <waymark/calib/distortion_model.h>
 #include <waymark/calib/outlier_rejection.h>
@@ -34,11 +33,11 @@ struct CalibrationResult {
   int views_given = 0;
 };
 
-// Calibrates a camera of width_px x height_px from `views` (each with every corner of
-// `board`). Outliers are dropped only while at least options.min_views views remain.
-// Throws CalibrationError when fewer than options.min_views views are given or the fit fails,
-// InvalidArgument for invalid options, a bad image size or a view with the wrong corner count.
-CalibrationResult calibrate(const Checkerboard& board, const std::vector<CalibrationView>& views,
-                            int width_px, int height_px, const CalibrationOptions& options = {});
+// Calibrates a camera of width_px x height_px from `views` (calib/calibration_view.h). Outliers are
+// dropped only while at least options.min_views views remain. Throws CalibrationError when fewer
+// than options.min_views views are given or the fit fails, InvalidArgument for invalid options, a
+// bad image size or a view fit_camera() refuses.
+CalibrationResult calibrate(const std::vector<CalibrationView>& views, int width_px, int height_px,
+                            const CalibrationOptions& options = {});
 
 }  // namespace waymark

@@ -59,13 +59,13 @@ void write_calibration_files(const CalibrationOutputs& outputs,
   save_camera_opencv(outputs.camera_file, fit.camera, extras);
 }
 
-ImageCalibration calibrate_and_save(FrameSource& source, const Checkerboard& board,
+ImageCalibration calibrate_and_save(FrameSource& source, const CalibrationTarget& target,
                                     const ImageCalibrationOptions& options,
                                     const CalibrationOutputs& outputs,
                                     const DetectionProgressCallback& progress) {
   check_output_writable(outputs.camera_file);
   if (outputs.ros_file) check_output_writable(*outputs.ros_file);
-  ImageCalibration calibration = calibrate_images(source, board, options, progress);
+  ImageCalibration calibration = calibrate_images(source, target, options, progress);
   write_calibration_files(outputs, calibration);
   return calibration;
 }

@@ -36,7 +36,7 @@ void write_calibration_files(const CalibrationOutputs& outputs,
 // What `waymark calibrate` does: checks that the outputs can be written (before the long
 // detection), calibrates from `source` (calibrate_images) and writes the files. Throws what
 // those throw; any failure leaves existing output files untouched.
-ImageCalibration calibrate_and_save(FrameSource& source, const Checkerboard& board,
+ImageCalibration calibrate_and_save(FrameSource& source, const CalibrationTarget& target,
                                     const ImageCalibrationOptions& options,
                                     const CalibrationOutputs& outputs,
                                     const DetectionProgressCallback& progress);

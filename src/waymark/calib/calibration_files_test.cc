@@ -32,7 +32,7 @@ ImageCalibration synthetic_calibration() {
   detected.frames_without_board = {"empty.png"};
   detected.width_px = 1280;
   detected.height_px = 720;
-  return calibrate_detected_views(detected, kBoard, {});
+  return calibrate_detected_views(detected, {});
 }
 
 std::string read_text(const std::filesystem::path& path) {

@@ -34,7 +34,7 @@ TEST(Calibration, DropsAnOutlierViewAndFitsAgainWithoutIt) {
   std::normal_distribution<double> gross(0, 4.0);
   for (Eigen::Vector2d& p : problem.views[5].corners_px)
     p += Eigen::Vector2d(gross(rng), gross(rng));
-  const CalibrationResult result = calibrate(problem.board, problem.views, 1280, 720);
+  const CalibrationResult result = calibrate(problem.views, 1280, 720);
   ASSERT_EQ(result.rejected.size(), 1u);
   EXPECT_EQ(result.rejected[0].view_index, 5);
   EXPECT_EQ(result.rejected[0].source, "view5");
@@ -52,14 +52,14 @@ TEST(Calibration, KeepsEveryViewWhenRejectionIsOff) {
   for (Eigen::Vector2d& p : problem.views[5].corners_px) p.x() += (p.y() > 360 ? 3 : -3);
   CalibrationOptions options;
   options.outliers.enabled = false;
-  const CalibrationResult result = calibrate(problem.board, problem.views, 1280, 720, options);
+  const CalibrationResult result = calibrate(problem.views, 1280, 720, options);
   EXPECT_TRUE(result.rejected.empty());
   EXPECT_EQ(result.fit.views.size(), 12u);
 }
 
 TEST(Calibration, ConsistentViewsLoseNothing) {
   const Problem problem = noisy_problem(7, 10);
-  const CalibrationResult result = calibrate(problem.board, problem.views, 1280, 720);
+  const CalibrationResult result = calibrate(problem.views, 1280, 720);
   EXPECT_TRUE(result.rejected.empty());
   EXPECT_EQ(result.fit.views.size(), 10u);
 }
@@ -67,7 +67,7 @@ TEST(Calibration, ConsistentViewsLoseNothing) {
 TEST(Calibration, FewerViewsThanNeededIsACalibrationError) {
   const Problem problem = noisy_problem(8, 2);
   try {
-    calibrate(problem.board, problem.views, 1280, 720);
+    calibrate(problem.views, 1280, 720);
     FAIL() << "expected CalibrationError";
   } catch (const CalibrationError& e) {
     EXPECT_NE(std::string(e.what()).find("at least 3 views"), std::string::npos) << e.what();
@@ -79,11 +79,11 @@ TEST(Calibration, InvalidOptionsAreRefused) {
   const Problem problem = noisy_problem(9, 4);
   CalibrationOptions options;
   options.min_views = 2;
-  EXPECT_THROW(calibrate(problem.board, problem.views, 1280, 720, options), InvalidArgument);
+  EXPECT_THROW(calibrate(problem.views, 1280, 720, options), InvalidArgument);
   options = {};
   options.outliers.median_factor = 0.5;
-  EXPECT_THROW(calibrate(problem.board, problem.views, 1280, 720, options), InvalidArgument);
-  EXPECT_THROW(calibrate(problem.board, problem.views, 0, 720), InvalidArgument);
+  EXPECT_THROW(calibrate(problem.views, 1280, 720, options), InvalidArgument);
+  EXPECT_THROW(calibrate(problem.views, 0, 720), InvalidArgument);
 }
 
 // The rule itself: above both the median factor and the floor.

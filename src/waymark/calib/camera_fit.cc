@@ -12,9 +12,14 @@
 namespace waymark {
 namespace {
 
-std::vector<cv::Point3f> object_points(const Checkerboard& board) {
+// The least points that fix a view's pose (a homography); has_enough_calibration_points() sets
+// the stricter bound detectors use for partly visible boards.
+constexpr int kMinPosePoints = 4;
+
+std::vector<cv::Point3f> object_points(const CalibrationView& view) {
   std::vector<cv::Point3f> points;
-  for (const Eigen::Vector3d& p : board.corners_in_board()) {
+  points.reserve(view.corners_in_board_m.size());
+  for (const Eigen::Vector3d& p : view.corners_in_board_m) {
     points.emplace_back(static_cast<float>(p.x()), static_cast<float>(p.y()),
                         static_cast<float>(p.z()));
   }
@@ -65,7 +70,7 @@ Eigen::Vector3d to_eigen(const cv::Mat& v) {
 
 }  // namespace
 
-CameraFit fit_camera(const Checkerboard& board, const std::vector<CalibrationView>& views,
+CameraFit fit_camera(const std::vector<CalibrationView>& views,
                      const std::vector<int>& view_indices, int width_px, int height_px,
                      DistortionModel model) {
   std::vector<int> used = view_indices;
@@ -73,22 +78,28 @@ CameraFit fit_camera(const Checkerboard& board, const std::vector<CalibrationVie
     used.resize(views.size());
     std::iota(used.begin(), used.end(), 0);
   }
-  const std::vector<cv::Point3f> board_points = object_points(board);
   std::vector<std::vector<cv::Point3f>> all_object_points;
+  int points = 0;
   std::vector<std::vector<cv::Point2f>> all_image_points;
   for (const int i : used) {
     if (i < 0 || i >= static_cast<int>(views.size())) {
       throw InvalidArgument("view index " + std::to_string(i) + " is out of range (" +
                             std::to_string(views.size()) + " views)");
     }
-    if (static_cast<int>(views[i].corners_px.size()) != board.grid().corner_count()) {
-      throw InvalidArgument("view '" + views[i].source + "' has " +
-                            std::to_string(views[i].corners_px.size()) + " corners, the board " +
-                            board.grid().describe() + " has " +
-                            std::to_string(board.grid().corner_count()));
+    const CalibrationView& view = views[i];
+    if (view.corners_px.size() != view.corners_in_board_m.size()) {
+      throw InvalidArgument("view '" + view.source + "' has " +
+                            std::to_string(view.corners_px.size()) + " corners in the image but " +
+                            std::to_string(view.corners_in_board_m.size()) + " on the board");
     }
-    all_object_points.push_back(board_points);
-    all_image_points.push_back(image_points(views[i]));
+    if (static_cast<int>(view.corners_px.size()) < kMinPosePoints) {
+      throw InvalidArgument("view '" + view.source + "' has " +
+                            std::to_string(view.corners_px.size()) + " corners; a view needs " +
+                            std::to_string(kMinPosePoints) + " or more to fix its pose");
+    }
+    points += static_cast<int>(view.corners_px.size());
+    all_object_points.push_back(object_points(view));
+    all_image_points.push_back(image_points(view));
   }
 
   cv::Mat camera_matrix, distortion, std_intrinsics, std_extrinsics, per_view_errors;
@@ -120,7 +131,6 @@ CameraFit fit_camera(const Checkerboard& board, const std::vector<CalibrationVie
   }
   fit.model = model;
   fit.rms_px = rms;
-  const int points = static_cast<int>(used.size()) * board.grid().corner_count();
   const int parameters =
       static_cast<int>(estimated_parameter_names(model).size() + 6 * used.size());
   fit.std_dev = std_dev_from_opencv(std_intrinsics, opencv_std_dev_correction(points, parameters));

@@ -1,5 +1,5 @@
 #pragma once
-// One least-squares fit of a camera to views of a checkerboard: cv::calibrateCamera
+// One least-squares fit of a camera to views of a planar target: cv::calibrateCamera
 // (Zhang, "A flexible new technique for camera calibration", PAMI 2000, refined by
 // Levenberg-Marquardt over intrinsics and every view's pose), in waymark's types.
 
@@ -8,22 +8,12 @@
 
 #include <Eigen/Core>
 
-#include <waymark/boards/checkerboard.h>
+#include <waymark/calib/calibration_view.h>
 #include <waymark/calib/distortion_model.h>
 #include <waymark/core/camera.h>
 #include <waymark/core/rigid3.h>
 
 namespace waymark {
-
-// One view of the board, as a detector gives it.
-struct CalibrationView {
-  std::string source;  // where the view came from (image path, "video.mp4#17"), for reports
-  // Every inner corner, pixels, in Checkerboard::corners_in_board() order.
-  std::vector<Eigen::Vector2d> corners_px;
-  // Blur of the view's edges as a Gaussian standard deviation, px (calib/sharpness.h), or
-  // negative when not measured. Only the advice uses it.
-  double blur_px = -1;
-};
 
 // One standard deviation of each intrinsic parameter, from the fit's covariance: the inverse
 // of J^T J scaled by the residual variance (OpenCV's stdDeviationsIntrinsics, with the residual
@@ -52,11 +42,13 @@ struct CameraFit {
 };
 
 // Fits intrinsics (fx, fy, cx, cy and the model's coefficients) and one pose per view.
-// `view_indices` name the views of `views` to use (all when empty). Every view must hold
-// board.grid().corner_count() corners. Throws InvalidArgument for mismatched corner counts and
-// CalibrationError when OpenCV cannot fit (degenerate views, e.g. all fronto-parallel from
-// the same place) or the result is not a valid camera.
-CameraFit fit_camera(const Checkerboard& board, const std::vector<CalibrationView>& views,
+// `view_indices` name the views of `views` to use (all when empty). Each view's corners_px and
+// corners_in_board_m pair up one to one; views may hold different points (parts of a board).
+// Throws InvalidArgument for a view whose two lists differ in length or that has fewer than 4
+// points (the least that fixes its pose), and CalibrationError when OpenCV cannot fit
+// (degenerate views, e.g. all fronto-parallel from the same place) or the result is not a
+// valid camera.
+CameraFit fit_camera(const std::vector<CalibrationView>& views,
                      const std::vector<int>& view_indices, int width_px, int height_px,
                      DistortionModel model);
 

@@ -25,7 +25,7 @@ CameraFit fit_seeded(std::uint64_t seed, DistortionModel model = DistortionModel
   std::mt19937_64 rng(seed);
   const std::vector<Rigid3> poses = test::varied_poses(truth, board, view_count, rng);
   const std::vector<CalibrationView> views = test::noisy_views(truth, board, poses, kNoisePx, rng);
-  return fit_camera(board, views, {}, truth.width_px(), truth.height_px(), model);
+  return fit_camera(views, {}, truth.width_px(), truth.height_px(), model);
 }
 
 TEST(CameraFit, RecoversTheTrueCameraFromNoisyCorners) {
@@ -58,7 +58,7 @@ TEST(CameraFit, PerViewErrorsAndPosesMatchAnIndependentReprojection) {
   const std::vector<Rigid3> poses = test::varied_poses(truth, board, 8, rng);
   const std::vector<CalibrationView> views = test::noisy_views(truth, board, poses, kNoisePx, rng);
   const CameraFit fit =
-      fit_camera(board, views, {1, 2, 4, 5, 6, 7}, 1280, 720, DistortionModel::kK1K2P1P2K3);
+      fit_camera(views, {1, 2, 4, 5, 6, 7}, 1280, 720, DistortionModel::kK1K2P1P2K3);
   ASSERT_EQ(fit.views.size(), 6u);
   double total = 0;
   for (const ViewFit& view : fit.views) {
@@ -146,11 +146,14 @@ TEST(CameraFit, RationalModelEstimatesK4ToK6) {
 TEST(CameraFit, RejectsAViewWithTheWrongCornerCount) {
   const Checkerboard board = board_9x6();
   std::vector<CalibrationView> views(3);
-  for (CalibrationView& view : views) view.corners_px.assign(54, Eigen::Vector2d(1, 1));
+  for (CalibrationView& view : views) {
+    view.corners_px.assign(54, Eigen::Vector2d(1, 1));
+    view.corners_in_board_m = board.corners_in_board();
+  }
   views[1].source = "short.png";
   views[1].corners_px.resize(40);
   try {
-    fit_camera(board, views, {}, 640, 480, DistortionModel::kK1K2);
+    fit_camera(views, {}, 640, 480, DistortionModel::kK1K2);
     FAIL() << "expected InvalidArgument";
   } catch (const InvalidArgument& e) {
     EXPECT_NE(std::string(e.what()).find("short.png"), std::string::npos) << e.what();

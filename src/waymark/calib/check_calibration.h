@@ -7,9 +7,8 @@
 #include <string>
 #include <vector>
 
-#include <waymark/boards/checkerboard.h>
-#include <waymark/boards/checkerboard_detector.h>
-#include <waymark/calib/camera_fit.h>
+#include <waymark/calib/calibration_target.h>
+#include <waymark/calib/calibration_view.h>
 #include <waymark/calib/view_detection.h>
 #include <waymark/core/camera.h>
 #include <waymark/core/rigid3.h>
@@ -31,17 +30,16 @@ struct CalibrationCheck {
   double max_view_rms_px = 0;
 };
 
-// Checks `camera` on views of `board` (every corner of each). Throws InvalidArgument for an
-// empty list or a wrong corner count.
-CalibrationCheck check_calibration(const Camera& camera, const Checkerboard& board,
-                                   const std::vector<CalibrationView>& views);
+// Checks `camera` on `views` (calib/calibration_view.h). Throws InvalidArgument for an empty
+// list, a view whose image and board points differ in number, or one with fewer than 4 points.
+CalibrationCheck check_calibration(const Camera& camera, const std::vector<CalibrationView>& views);
 
-// Detects the board in every frame and checks `camera` on the views found. Throws
+// Detects the target in every frame and checks `camera` on the views found. Throws
 // InvalidArgument at the first frame whose size is not the camera's (a calibration holds for one
 // size), before detecting it, and what detect_views() throws. `max_views` as for detect_views().
 CalibrationCheck check_calibration_images(FrameSource& source, const Camera& camera,
-                                          const Checkerboard& board,
-                                          const CheckerboardDetectorOptions& detector_options,
+                                          const CalibrationTarget& target,
+                                          const ViewDetectorOptions& detector_options,
                                           const DetectionProgressCallback& progress,
                                           int max_views = 0);
 

@@ -85,6 +85,7 @@ inline std::vector<CalibrationView> noisy_views(const Camera& camera, const Chec
     for (const Eigen::Vector2d& p : project_all(camera, poses[k], board)) {
       view.corners_px.push_back(p + Eigen::Vector2d(noise(rng), noise(rng)));
     }
+    view.corners_in_board_m = board.corners_in_board();
     views.push_back(view);
   }
   return views;

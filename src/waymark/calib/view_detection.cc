@@ -9,16 +9,64 @@
 #include <waymark/core/error.h>
 
 namespace waymark {
+namespace {
 
-DetectedViews detect_views(FrameSource& source, const Checkerboard& board,
-                           const CheckerboardDetectorOptions& detector_options,
+// The view of the target in one frame, or nullopt when the frame shows no usable view.
+class FrameViewDetector {
+ public:
+  FrameViewDetector(const CalibrationTarget& target, const ViewDetectorOptions& options) {
+    if (const auto* board = std::get_if<Checkerboard>(&target)) {
+      checkerboard_.emplace(board->grid(), options.checkerboard);
+      corners_in_board_m_ = board->corners_in_board();
+      grid_ = board->grid();
+    } else {
+      charuco_.emplace(std::get<CharucoBoardSpec>(target), options.charuco);
+    }
+  }
+
+  std::optional<CalibrationView> detect(const Frame& frame) const {
+    CalibrationView view;
+    view.source = frame.source;
+    if (checkerboard_) {
+      std::optional<CheckerboardDetection> detection = checkerboard_->detect(view_of(frame.gray));
+      if (!detection) return std::nullopt;
+      view.corners_px = std::move(detection->corners_px);
+      view.corners_in_board_m = corners_in_board_m_;
+      view.blur_px = estimate_edge_blur_px(frame.gray, grid_, view.corners_px);
+      return view;
+    }
+    for (const BoardPoint& point : charuco_->detect(view_of(frame.gray)).points) {
+      view.corners_px.push_back(point.px);
+      view.corners_in_board_m.push_back(point.in_board);
+    }
+    if (!has_enough_calibration_points(view.corners_in_board_m)) return std::nullopt;
+    return view;
+  }
+
+ private:
+  std::optional<CheckerboardDetector> checkerboard_;
+  std::vector<Eigen::Vector3d> corners_in_board_m_;
+  CheckerboardGrid grid_;
+  std::optional<BoardDetector> charuco_;
+};
+
+}  // namespace
+
+void ViewDetectorOptions::validate() const {
+  checkerboard.validate();
+  charuco.validate();
+}
+
+DetectedViews detect_views(FrameSource& source, const CalibrationTarget& target,
+                           const ViewDetectorOptions& detector_options,
                            const DetectionProgressCallback& progress, const Camera* camera_for_size,
                            int max_views) {
   if (max_views < 0) {
     throw InvalidArgument("max_views must be >= 0 (0: every frame), got " +
                           std::to_string(max_views));
   }
-  const CheckerboardDetector detector(board.grid(), detector_options);
+  detector_options.validate();
+  const FrameViewDetector detector(target, detector_options);
   DetectedViews out;
   std::string first_source;
   DetectionProgress status;
@@ -46,15 +94,11 @@ DetectedViews detect_views(FrameSource& source, const Checkerboard& board,
     }
     ++status.frames_read;
     status.source = frame->source;
-    const std::optional<CheckerboardDetection> detection = detector.detect(view_of(frame->gray));
-    status.board_found = detection.has_value();
-    if (detection) {
+    std::optional<CalibrationView> view = detector.detect(*frame);
+    status.board_found = view.has_value();
+    if (view) {
       ++status.views_found;
-      CalibrationView view;
-      view.source = frame->source;
-      view.corners_px = detection->corners_px;
-      view.blur_px = estimate_edge_blur_px(frame->gray, board.grid(), view.corners_px);
-      out.views.push_back(std::move(view));
+      out.views.push_back(std::move(*view));
     } else {
       out.frames_without_board.push_back(frame->source);
     }
@@ -70,10 +114,16 @@ DetectedViews detect_views(FrameSource& source, const Checkerboard& board,
         "a video");
   }
   if (out.views.empty()) {
-    throw CalibrationError("no complete checkerboard of " + board.grid().describe() +
-                           " was found in any of the " + std::to_string(status.frames_read) +
-                           " frames: check that --target gives the inner corners (9x6 for a "
-                           "board of 10x7 squares) and that the whole board is in view");
+    const bool checkerboard = std::holds_alternative<Checkerboard>(target);
+    throw CalibrationError(
+        "no " + describe(target) + " was found in any of the " +
+        std::to_string(status.frames_read) + " frames: " +
+        (checkerboard ? "check that --target gives the inner corners (9x6 for a board of 10x7 "
+                        "squares) and that the whole board is in view"
+                      : "check that --target gives the squares (5x7 for OpenCV's "
+                        "CharucoBoard_create(5, 7, ...)), both sides and the family, and that " +
+                            std::to_string(kMinCalibrationViewPoints) +
+                            " or more chessboard corners, not all in one row, are in view"));
   }
   return out;
 }

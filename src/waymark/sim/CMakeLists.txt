@@ -14,6 +14,7 @@ waymark_add_module(sim
     checkerboard_views.cc
     marker_views.cc
     charuco_views.cc
+    charuco_calibration_views.cc
     marker_object_views.cc
     target_print_from_spec.cc
   DEPENDS waymark_boards waymark_markers waymark_io waymark_core opencv_imgproc opencv_imgcodecs
