@@ -18,6 +18,8 @@
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
+#include <waymark/sim/charuco_calibration_views.h>
+
 namespace {
 
 namespace fs = std::filesystem;
@@ -859,6 +861,67 @@ TEST_F(CliTest, CalibrateWritesAFileAndAFailedRunKeepsIt) {
   std::stringstream after;
   after << after_in.rdbuf();
   EXPECT_EQ(after.str(), before.str());
+}
+
+// ChArUco views with the board partly out of view in many of them calibrate as checkerboard
+// views do: the same report and files. A spec without units fails before anything is written.
+TEST_F(CliTest, CalibrateFromPartlyVisibleCharucoBoards) {
+  waymark::Distortion lens;
+  lens.k1 = -0.25;
+  lens.k2 = 0.08;
+  const waymark::Camera truth(500.0, 501.5, 321.6, 178.95, 640, 360, lens);
+  waymark::CharucoCalibrationViewSpec spec;
+  spec.camera = truth;
+  spec.board.squares_x = 9;
+  spec.board.squares_y = 6;
+  spec.board.square_m = 0.03;
+  spec.board.marker_m = 0.0225;
+  std::string images;
+  int partial = 0;
+  for (int k = 0; k < 14; ++k) {
+    const waymark::CharucoCalibrationView view =
+        waymark::random_charuco_calibration_view(spec, 7100 + k);
+    partial += view.partial ? 1 : 0;
+    const fs::path image = dir_ / ("view" + std::to_string(k) + ".png");
+    ASSERT_TRUE(cv::imwrite(image.string(), view.rendered.gray));
+    images += ' ';
+    images += image.string();
+  }
+  ASSERT_GE(partial, 5);
+  const fs::path camera = dir_ / "charuco.yml";
+  const CliRun r = run("calibrate --target charuco:9x6:30mm:22.5mm:aruco_6x6_250 -o " +
+                       camera.string() + images);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto summary = nlohmann::json::parse(r.out);
+  EXPECT_EQ(summary["views_found"], 14);
+  EXPECT_NEAR(summary["camera"]["fx_px"].get<double>(), truth.fx_px(), 0.002 * truth.fx_px());
+  EXPECT_NEAR(summary["camera"]["cx_px"].get<double>(), truth.cx_px(), 0.002 * truth.fx_px());
+  EXPECT_GT(summary["std_dev"]["fx_px"].get<double>(), 0);
+  EXPECT_EQ(summary["views"].size(), 14u);
+  for (const char* part : {"px RMS over all views", "coverage:", "advice:", "view13.png"}) {
+    EXPECT_NE(r.err.find(part), std::string::npos) << part << " in " << r.err;
+  }
+  EXPECT_TRUE(fs::exists(camera));
+  EXPECT_TRUE(fs::exists(dir_ / "charuco_coverage.png"));
+
+  const CliRun check = run("check-calibration --camera " + camera.string() +
+                           " --target charuco:9x6:30mm:22.5mm:aruco_6x6_250" + images);
+  ASSERT_EQ(check.exit_code, 0) << check.err;
+  EXPECT_EQ(nlohmann::json::parse(check.out)["views_checked"], 14);
+
+  const fs::path unwritten = dir_ / "unwritten.yml";
+  const CliRun no_units =
+      run("calibrate --target charuco:9x6:30:22.5:aruco_6x6_250 -o " + unwritten.string() + images);
+  EXPECT_EQ(no_units.exit_code, 2) << no_units.err;
+  EXPECT_NE(no_units.err.find("unit"), std::string::npos) << no_units.err;
+  EXPECT_NE(no_units.err.find("charuco:9x6:30:22.5:aruco_6x6_250"), std::string::npos)
+      << no_units.err;
+  EXPECT_FALSE(fs::exists(unwritten));
+  EXPECT_FALSE(fs::exists(dir_ / "unwritten_coverage.png"));
+  const CliRun grid =
+      run("calibrate --target grid:5x7:40mm:10mm:aruco_6x6_250 -o " + unwritten.string() + images);
+  EXPECT_EQ(grid.exit_code, 2) << grid.err;
+  EXPECT_NE(grid.err.find("grid board cannot be calibrated from"), std::string::npos) << grid.err;
 }
 
 TEST_F(CliTest, DemoTracksTheWholeSequenceWithinTheAccuracyPromise) {
