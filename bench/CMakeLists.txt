@@ -3,8 +3,9 @@
 # the top-level CMakeLists (cmake/Find<peer>.cmake); a harness whose peers are missing is left out.
 waymark_peers_found(checkerboard_peers "bench/checkerboard" Mrgingham)
 waymark_peers_found(marker_peers "bench/markers" AprilTag OpenCVAruco)
+waymark_peers_found(board_peers "bench/boards" OpenCVAruco)
 
-if(checkerboard_peers OR marker_peers)
+if(checkerboard_peers OR marker_peers OR board_peers)
   add_subdirectory(common)
 endif()
 if(checkerboard_peers)
@@ -13,4 +14,7 @@ endif()
 if(marker_peers)
   add_subdirectory(markers)
   add_subdirectory(pose)
+endif()
+if(board_peers)
+  add_subdirectory(boards)
 endif()

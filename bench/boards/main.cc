@@ -1,0 +1,81 @@
+// waymark_bench_boards: ChArUco corners on partly visible boards and calibration from them,
+// waymark against OpenCV 4.6's aruco module in the same run, on seeded views rendered
+// in-process. See bench/README.md ("ChArUco boards").
+
+#include <iostream>
+#include <thread>
+
+#include <nlohmann/json.hpp>
+#include <opencv2/core.hpp>
+
+#include "harness_main.h"
+#include "sections.h"
+
+namespace waymark::bench {
+
+std::string mode_name(Mode mode) {
+  switch (mode) {
+    case Mode::kSmoke:
+      return "smoke";
+    case Mode::kQuick:
+      return "quick";
+    case Mode::kFull:
+      return "full";
+  }
+  return "full";
+}
+
+CharucoCalibrationViewSpec bench_view_spec() {
+  Distortion lens;
+  lens.k1 = -0.25;
+  lens.k2 = 0.08;
+  CharucoCalibrationViewSpec spec;
+  spec.camera = Camera(1000.0, 1003.0, 643.2, 357.9, 1280, 720, lens);
+  spec.board.squares_x = 9;
+  spec.board.squares_y = 6;
+  spec.board.square_m = 0.03;
+  spec.board.marker_m = 0.0225;
+  spec.board.family = "aruco_6x6_250";
+  return spec;
+}
+
+namespace {
+
+int run(Mode mode, const HarnessArgs& args) {
+  // Single-threaded: OpenCV on the calling thread, waymark's detector with 1 thread.
+  cv::setNumThreads(0);
+  std::cout << "# waymark ChArUco benchmark\n\nmode " << mode_name(mode) << ", seed " << args.seed
+            << ", single-threaded\n\n";
+  const double load_at_start = load_average();
+  std::cout << "load average at start: " << load_at_start << " ("
+            << std::thread::hardware_concurrency() << " cores)\n\n";
+  nlohmann::json json;
+  json["seed"] = args.seed;
+  json["mode"] = mode_name(mode);
+  json["repeats"] = args.repeats;
+  json["load_average_start"] = load_at_start;
+  json["cells"] = run_corners(mode, args.seed, args.repeats, std::cout);
+  json["calibration"] = run_calibration(mode, args.seed, std::cout);
+  const double load_at_end = load_average();
+  json["load_average_end"] = load_at_end;
+  std::cout << "load average at end: " << load_at_end << "\n";
+  write_json_report(args.json_path, json);
+  std::cout << "JSON written to " << args.json_path << "\n";
+  return 0;
+}
+
+}  // namespace
+}  // namespace waymark::bench
+
+int main(int argc, char** argv) {
+  const waymark::bench::HarnessDescription description{
+      "waymark ChArUco benchmark: corners on partly visible boards and calibration from them, "
+      "against OpenCV 4.6's aruco module",
+      "bench_boards.json", "20 corner views and 2 calibration sets, for iterating", 5};
+  return waymark::bench::harness_main(argc, argv, description, [](const auto& args) {
+    const waymark::bench::Mode mode = args.smoke   ? waymark::bench::Mode::kSmoke
+                                      : args.quick ? waymark::bench::Mode::kQuick
+                                                   : waymark::bench::Mode::kFull;
+    return waymark::bench::run(mode, args);
+  });
+}
