@@ -1,7 +1,9 @@
 // Section 2: calibration from sets of 20 rendered partial views of known intrinsics, waymark's
 // (BoardDetector + calib) against cv::aruco::calibrateCameraCharuco on OpenCV's own corners.
 
+#include <algorithm>
 #include <cmath>
+#include <memory>
 #include <vector>
 
 #include <waymark/boards/board_detector.h>
@@ -55,47 +57,55 @@ Eigen::Vector4d waymark_calibration(const std::vector<CharucoCorners>& found,
 
 nlohmann::json run_calibration(Mode mode, std::uint64_t seed, std::ostream& out) {
   const CharucoCalibrationViewSpec spec = bench_view_spec();
-  const auto waymark = waymark_charuco_method(spec.board);
-  const auto opencv = opencv_charuco_method(spec.board, false);
   const std::vector<Eigen::Vector3d> corners_in_board = charuco_corners_in_board(spec.board);
+  const cv::Size image_size(spec.camera.width_px(), spec.camera.height_px());
   const Eigen::Vector4d truth = intrinsics(spec.camera);
+  // waymark first, then calibrateCameraCharuco on each way of taking OpenCV's corners.
+  std::vector<std::unique_ptr<CharucoMethod>> methods;
+  methods.push_back(waymark_charuco_method(spec.board));
+  for (const OpenCvCorners corners :
+       {OpenCvCorners::kAsReturned, OpenCvCorners::kHalfPixelCorrected,
+        OpenCvCorners::kCornerSubPix}) {
+    methods.push_back(opencv_charuco_method(spec.board, corners));
+  }
   const int views_per_set = mode == Mode::kSmoke ? 6 : kViewsPerSet;
-  std::vector<Eigen::Vector4d> waymark_errors, opencv_errors;
+  std::vector<std::vector<Eigen::Vector4d>> errors(methods.size());
   int partial_views = 0;
   for (int set = 0; set < set_count(mode); ++set) {
-    std::vector<CharucoCorners> ours, theirs;
+    std::vector<std::vector<CharucoCorners>> found(methods.size());
     for (int v = 0; v < views_per_set; ++v) {
       const CharucoCalibrationView view =
           random_charuco_calibration_view(spec, seed + 100000 + 1000 * set + v);
       partial_views += view.partial ? 1 : 0;
-      ours.push_back(waymark->detect(view.rendered.gray, 1));
-      theirs.push_back(opencv->detect(view.rendered.gray, 1));
+      for (std::size_t m = 0; m < methods.size(); ++m) {
+        found[m].push_back(methods[m]->detect(view.rendered.gray, 1));
+      }
     }
-    waymark_errors.push_back(waymark_calibration(ours, corners_in_board, spec.camera) - truth);
-    opencv_errors.push_back(
-        opencv_calibrate_charuco(spec.board, theirs,
-                                 cv::Size(spec.camera.width_px(), spec.camera.height_px())) -
-        truth);
+    errors[0].push_back(waymark_calibration(found[0], corners_in_board, spec.camera) - truth);
+    for (std::size_t m = 1; m < methods.size(); ++m) {
+      errors[m].push_back(opencv_calibrate_charuco(spec.board, found[m], image_size) - truth);
+    }
   }
 
-  const int sets = static_cast<int>(waymark_errors.size());
+  const int sets = set_count(mode);
   out << "## Calibration from partly visible ChArUco views\n\n"
       << sets << " sets of " << views_per_set << " views (" << partial_views
       << " of them partial) of the board above through the 1280x720 camera (fx 1000, fy 1003, "
-         "cx 643.2, cy 357.9, k1 -0.25, k2 0.08); each method calibrates from its own corners "
-         "with k1 k2 p1 p2 k3. Mean absolute error over the sets, px (largest in brackets).\n\n"
+         "cx 643.2, cy 357.9, k1 -0.25, k2 0.08). waymark calibrates from its corners "
+         "(calibrate(), as `waymark calibrate` does), OpenCV with calibrateCameraCharuco from "
+         "its corners taken three ways; both with k1 k2 p1 p2 k3. Mean absolute error over the "
+         "sets, px (largest in brackets).\n\n"
       << "| method | fx | fy | cx | cy |\n|---|---|---|---|---|\n";
   nlohmann::json cells = nlohmann::json::array();
   const char* names[] = {"fx", "fy", "cx", "cy"};
-  for (const auto& [name, errors] :
-       {std::pair<std::string, const std::vector<Eigen::Vector4d>*>{"waymark", &waymark_errors},
-        {"opencv calibrateCameraCharuco", &opencv_errors}}) {
+  for (std::size_t m = 0; m < methods.size(); ++m) {
+    const std::string name = m == 0 ? "waymark" : "calibrateCameraCharuco on " + methods[m]->name();
     nlohmann::json cell = {{"method", name}};
     out << "| " << name << " |";
     for (int p = 0; p < 4; ++p) {
       double sum = 0, largest = 0;
       std::vector<double> per_set;
-      for (const Eigen::Vector4d& e : *errors) {
+      for (const Eigen::Vector4d& e : errors[m]) {
         sum += std::abs(e(p));
         largest = std::max(largest, std::abs(e(p)));
         per_set.push_back(e(p));

@@ -62,10 +62,18 @@ class WaymarkMethod : public CharucoMethod {
 
 class OpenCvMethod : public CharucoMethod {
  public:
-  OpenCvMethod(const CharucoBoardSpec& board, bool extra_subpix)
-      : board_(opencv_board(board)), extra_subpix_(extra_subpix) {}
+  OpenCvMethod(const CharucoBoardSpec& board, OpenCvCorners corners)
+      : board_(opencv_board(board)), corners_(corners) {}
   std::string name() const override {
-    return extra_subpix_ ? "opencv interpolate + cornerSubPix" : "opencv interpolate";
+    switch (corners_) {
+      case OpenCvCorners::kAsReturned:
+        return "opencv interpolate";
+      case OpenCvCorners::kHalfPixelCorrected:
+        return "opencv interpolate - 0.5 px";
+      case OpenCvCorners::kCornerSubPix:
+        return "opencv interpolate + cornerSubPix";
+    }
+    return "opencv";
   }
   CharucoCorners detect(const cv::Mat& gray, int repeats) const override {
     CharucoCorners out;
@@ -83,15 +91,16 @@ class OpenCvMethod : public CharucoMethod {
         cv::aruco::interpolateCornersCharuco(marker_corners, marker_ids, gray, board_, corners,
                                              ids);
       }
-      if (extra_subpix_ && !corners.empty()) {
+      if (corners_ == OpenCvCorners::kCornerSubPix && !corners.empty()) {
         cv::cornerSubPix(
             gray, corners, cv::Size(5, 5), cv::Size(-1, -1),
             cv::TermCriteria(cv::TermCriteria::EPS + cv::TermCriteria::COUNT, 30, 0.01));
       }
       times.push_back(ms_since(start));
     }
+    const double shift_px = corners_ == OpenCvCorners::kHalfPixelCorrected ? -0.5 : 0.0;
     for (std::size_t i = 0; i < ids.size(); ++i) {
-      out.px_by_id[ids[i]] = Eigen::Vector2d(corners[i].x, corners[i].y);
+      out.px_by_id[ids[i]] = Eigen::Vector2d(corners[i].x + shift_px, corners[i].y + shift_px);
     }
     out.ms = median(times);
     return out;
@@ -99,7 +108,7 @@ class OpenCvMethod : public CharucoMethod {
 
  private:
   cv::Ptr<cv::aruco::CharucoBoard> board_;
-  bool extra_subpix_;
+  OpenCvCorners corners_;
 };
 
 }  // namespace
@@ -109,8 +118,8 @@ std::unique_ptr<CharucoMethod> waymark_charuco_method(const CharucoBoardSpec& bo
 }
 
 std::unique_ptr<CharucoMethod> opencv_charuco_method(const CharucoBoardSpec& board,
-                                                     bool extra_subpix) {
-  return std::make_unique<OpenCvMethod>(board, extra_subpix);
+                                                     OpenCvCorners corners) {
+  return std::make_unique<OpenCvMethod>(board, corners);
 }
 
 Eigen::Vector4d opencv_calibrate_charuco(const CharucoBoardSpec& board,

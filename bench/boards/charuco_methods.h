@@ -30,11 +30,20 @@ class CharucoMethod {
 
 // waymark's BoardDetector, single-threaded.
 std::unique_ptr<CharucoMethod> waymark_charuco_method(const CharucoBoardSpec& board);
-// cv::aruco::detectMarkers + interpolateCornersCharuco (which refines each corner with its own
-// cornerSubPix), and with `extra_subpix` a further cv::cornerSubPix (5x5 window, OpenCV's
-// tutorial settings) as the issue names the peer.
+// cv::aruco::detectMarkers + interpolateCornersCharuco, its corners then taken as follows.
+enum class OpenCvCorners {
+  // As interpolateCornersCharuco returns them. OpenCV 4.6 returns them 0.5 px right and down
+  // of where they are in its own pixel-centre convention (measured here: a mean offset of
+  // +0.50, +0.49 px on every view, which its cornerSubPix on the same corners does not show).
+  kAsReturned,
+  // The same, moved back by the half pixel: what a user who knows the offset gets.
+  kHalfPixelCorrected,
+  // The same followed by cv::cornerSubPix (5x5 window, OpenCV's tutorial termination), as the
+  // issue names the peer.
+  kCornerSubPix,
+};
 std::unique_ptr<CharucoMethod> opencv_charuco_method(const CharucoBoardSpec& board,
-                                                     bool extra_subpix);
+                                                     OpenCvCorners corners);
 
 // cv::aruco::calibrateCameraCharuco on the corners of each view (OpenCV's own; views with fewer
 // than 6 corners are left out, as waymark leaves them out), with the same

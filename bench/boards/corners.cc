@@ -44,8 +44,11 @@ nlohmann::json run_corners(Mode mode, std::uint64_t seed, int repeats, std::ostr
   const CharucoCalibrationViewSpec spec = bench_view_spec();
   std::vector<std::unique_ptr<CharucoMethod>> methods;
   methods.push_back(waymark_charuco_method(spec.board));
-  methods.push_back(opencv_charuco_method(spec.board, false));
-  methods.push_back(opencv_charuco_method(spec.board, true));
+  for (const OpenCvCorners corners :
+       {OpenCvCorners::kAsReturned, OpenCvCorners::kHalfPixelCorrected,
+        OpenCvCorners::kCornerSubPix}) {
+    methods.push_back(opencv_charuco_method(spec.board, corners));
+  }
   std::vector<Tally> tallies(methods.size());
   int partial_views = 0;
   const int views = view_count(mode);

@@ -1,12 +1,16 @@
 # Runs waymark_bench_boards --smoke and checks its JSON (invoked by ctest with -DBENCH=...
 # -DJSON=...; see CMakeLists.txt).
 include(${CMAKE_CURRENT_LIST_DIR}/../common/run_harness_smoke.cmake)
-# Corners: waymark and the two OpenCV pipelines.
-if(NOT cell_count EQUAL 3)
-  message(FATAL_ERROR "expected 3 corner cells, got ${cell_count}")
+# Corners: waymark and OpenCV's corners taken three ways.
+if(NOT cell_count EQUAL 4)
+  message(FATAL_ERROR "expected 4 corner cells, got ${cell_count}")
 endif()
 foreach(i RANGE ${last})
   string(JSON method GET "${json}" cells ${i} method)
+  if(method STREQUAL "opencv interpolate")
+    # As returned, OpenCV 4.6's corners sit 0.5 px right and down (charuco_methods.h).
+    continue()
+  endif()
   string(JSON found GET "${json}" cells ${i} found)
   string(JSON in_image GET "${json}" cells ${i} corners_in_image)
   string(JSON median_error GET "${json}" cells ${i} median_error_px)
@@ -20,10 +24,10 @@ foreach(i RANGE ${last})
   endif()
 endforeach()
 string(JSON count LENGTH "${json}" calibration)
-if(NOT count EQUAL 2)
-  message(FATAL_ERROR "expected 2 calibration cells (one per method), got ${count}")
+if(NOT count EQUAL 4)
+  message(FATAL_ERROR "expected 4 calibration cells (one per method), got ${count}")
 endif()
-foreach(i RANGE 1)
+foreach(i RANGE 3)
   string(JSON method GET "${json}" calibration ${i} method)
   string(JSON fx_error GET "${json}" calibration ${i} fx_mean_abs_error_px)
   # Six views fix the focal length of a 1000 px camera to a few pixels; a wrong board geometry
