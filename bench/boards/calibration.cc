@@ -26,9 +26,11 @@ int set_count(Mode mode) {
     case Mode::kQuick:
       return 2;
     case Mode::kFull:
-      return 6;
+      // Errors of a few hundredths of a pixel differ from set to set by as much: 20 sets make
+      // the mean a fair comparison.
+      return 20;
   }
-  return 6;
+  return 20;
 }
 
 Eigen::Vector4d intrinsics(const Camera& camera) {
