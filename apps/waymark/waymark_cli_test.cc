@@ -897,7 +897,13 @@ TEST_F(CliTest, CalibrateFromPartlyVisibleCharucoBoards) {
   EXPECT_NEAR(summary["camera"]["fx_px"].get<double>(), truth.fx_px(), 0.002 * truth.fx_px());
   EXPECT_NEAR(summary["camera"]["cx_px"].get<double>(), truth.cx_px(), 0.002 * truth.fx_px());
   EXPECT_GT(summary["std_dev"]["fx_px"].get<double>(), 0);
-  EXPECT_EQ(summary["views"].size(), 14u);
+  ASSERT_EQ(summary["views"].size(), 14u);
+  int partial_views = 0;
+  for (const auto& view : summary["views"]) {
+    EXPECT_GE(view["corners"].get<int>(), 6);
+    partial_views += view["corners"].get<int>() < 40 ? 1 : 0;
+  }
+  EXPECT_GE(partial_views, 5) << "the report shows each view's corners, fewer for a cut board";
   for (const char* part : {"px RMS over all views", "coverage:", "advice:", "view13.png"}) {
     EXPECT_NE(r.err.find(part), std::string::npos) << part << " in " << r.err;
   }

@@ -40,6 +40,7 @@ nlohmann::json calibration_json(const ImageCalibration& calibration) {
   for (const ViewFit& view : fit.views) {
     const double blur = detected.views[view.view_index].blur_px;
     views.push_back({{"source", view.source},
+                     {"corners", detected.views[view.view_index].corners_px.size()},
                      {"rms_px", view.rms_px},
                      {"tilt_deg", board_tilt_deg(view.camera_from_board)},
                      {"blur_px", blur >= 0 ? nlohmann::json(blur) : nlohmann::json(nullptr)}});
@@ -113,7 +114,9 @@ void write_calibration_report(std::ostream& out, const ImageCalibration& calibra
   out << "reprojection error: " << format("%.3f", fit.rms_px) << " px RMS over all views\n";
   for (const ViewFit& view : fit.views) {
     out << "  " << format("%7.3f", view.rms_px) << " px  tilt "
-        << format("%3.0f", board_tilt_deg(view.camera_from_board)) << " deg";
+        << format("%3.0f", board_tilt_deg(view.camera_from_board)) << " deg  "
+        << format("%3.0f", static_cast<double>(detected.views[view.view_index].corners_px.size()))
+        << " corners";
     const double blur = detected.views[view.view_index].blur_px;
     if (blur >= 0) out << "  blur " << format("%.1f", blur) << " px";
     out << "  " << view.source << "\n";

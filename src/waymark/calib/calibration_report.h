@@ -7,7 +7,8 @@
 //   camera: {fx_px, fy_px, cx_px, cy_px, distortion: {k1, k2, p1, p2, k3, k4, k5, k6}}
 //   std_dev: the same shape, one standard deviation of each (0 = not estimated)
 //   rms_px; frames_read; views_found; views_used
-//   views: [{source, rms_px, tilt_deg, blur_px (null when not measured)}]   (the views kept)
+//   views: [{source, corners, rms_px, tilt_deg, blur_px (null when not measured)}]   (the views
+//          kept; corners: how many the view holds, fewer than the board's for a partial view)
 //   rejected_views: [{source, rms_px, reason}]
 //   frames_without_board: [source, ...]
 //   coverage: {cols, rows, covered_cells, covered_fraction, empty_image_corners: [..],
