@@ -8,9 +8,11 @@
 
 #include <gtest/gtest.h>
 
+#include <waymark/boards/board_detector.h>
 #include <waymark/calib/check_calibration.h>
 #include <waymark/calib/mat_frame_source_test.h>
 #include <waymark/calib/synthetic_views_test.h>
+#include <waymark/core/image_view.h>
 #include <waymark/markers/test_rng_test.h>
 #include <waymark/sim/charuco_calibration_views.h>
 
@@ -115,20 +117,25 @@ TEST(CalibrateCharuco, AFrameWithTooFewCornersIsNoBoard) {
   CharucoCalibrationViewSpec spec = view_spec();
   spec.partial_chance = 0;
   const CharucoCalibrationView view = random_charuco_calibration_view(spec, rng());
-  // Only marker 0 and a little around it are left: it touches at most 2 inner corners.
-  cv::Rect2d around_marker;
-  for (int k = 0; k < 4; ++k) {
-    const Eigen::Vector2d& p = view.rendered.truth[0].keypoints_px[k];
-    around_marker |= cv::Rect2d(p.x(), p.y(), 1, 1);
+  // Only the part of the image around inner corners 0, 1, 8 and 9 (a 2x2 block at the top-left)
+  // is left, grey elsewhere: the markers there give those corners and no others.
+  cv::Rect2d around_corners;
+  for (const int id : {0, 1, 8, 9}) {
+    const Eigen::Vector2d& p = *view.corners_px.at(id);
+    around_corners |= cv::Rect2d(p.x(), p.y(), 1, 1);
   }
-  const double grow = 0.3 * std::max(around_marker.width, around_marker.height);
+  const double grow = 0.6 * (*view.corners_px[1] - *view.corners_px[0]).norm();
   const cv::Rect keep =
-      cv::Rect(cv::Rect2d(around_marker.x - grow, around_marker.y - grow,
-                          around_marker.width + 2 * grow, around_marker.height + 2 * grow)) &
+      cv::Rect(cv::Rect2d(around_corners.x - grow, around_corners.y - grow,
+                          around_corners.width + 2 * grow, around_corners.height + 2 * grow)) &
       cv::Rect(0, 0, view.rendered.gray.cols, view.rendered.gray.rows);
-  cv::Mat one_marker(view.rendered.gray.size(), CV_8UC1, cv::Scalar(128));
-  view.rendered.gray(keep).copyTo(one_marker(keep));
-  test::MatFrameSource source({one_marker, view.rendered.gray});
+  cv::Mat few_corners(view.rendered.gray.size(), CV_8UC1, cv::Scalar(128));
+  view.rendered.gray(keep).copyTo(few_corners(keep));
+  const std::size_t corners_found =
+      BoardDetector(board_spec()).detect(view_of(few_corners)).points.size();
+  ASSERT_GE(corners_found, 1u) << "the frame should show some corners, too few to use";
+  ASSERT_LT(corners_found, static_cast<std::size_t>(kMinCalibrationViewPoints));
+  test::MatFrameSource source({few_corners, view.rendered.gray});
   const DetectedViews detected = detect_views(source, board_spec(), {}, {});
   ASSERT_EQ(detected.frames_without_board.size(), 1u);
   EXPECT_EQ(detected.frames_without_board[0], "frame0.png");
