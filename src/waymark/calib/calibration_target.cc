@@ -1,5 +1,7 @@
 #include <waymark/calib/calibration_target.h>
 
+#include <utility>
+
 #include <waymark/boards/target_spec.h>
 #include <waymark/core/error.h>
 
