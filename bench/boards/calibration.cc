@@ -71,10 +71,12 @@ nlohmann::json run_calibration(Mode mode, std::uint64_t seed, std::ostream& out)
     methods.push_back(opencv_charuco_method(spec.board, corners));
   }
   const int views_per_set = mode == Mode::kSmoke ? 6 : kViewsPerSet;
-  std::vector<std::vector<Eigen::Vector4d>> errors(methods.size());
+  // One more row after the methods: a control, calibrate() on the renderer's true corners (those
+  // in the image), which shows what the fit itself adds.
+  std::vector<std::vector<Eigen::Vector4d>> errors(methods.size() + 1);
   int partial_views = 0;
   for (int set = 0; set < set_count(mode); ++set) {
-    std::vector<std::vector<CharucoCorners>> found(methods.size());
+    std::vector<std::vector<CharucoCorners>> found(methods.size() + 1);
     for (int v = 0; v < views_per_set; ++v) {
       const CharucoCalibrationView view =
           random_charuco_calibration_view(spec, seed + 100000 + 1000 * set + v);
@@ -82,8 +84,15 @@ nlohmann::json run_calibration(Mode mode, std::uint64_t seed, std::ostream& out)
       for (std::size_t m = 0; m < methods.size(); ++m) {
         found[m].push_back(methods[m]->detect(view.rendered.gray, 1));
       }
+      CharucoCorners true_corners;
+      for (std::size_t id = 0; id < view.corners_px.size(); ++id) {
+        if (view.corners_px[id]) true_corners.px_by_id[static_cast<int>(id)] = *view.corners_px[id];
+      }
+      found.back().push_back(true_corners);
     }
     errors[0].push_back(waymark_calibration(found[0], corners_in_board, spec.camera) - truth);
+    errors.back().push_back(waymark_calibration(found.back(), corners_in_board, spec.camera) -
+                            truth);
     for (std::size_t m = 1; m < methods.size(); ++m) {
       errors[m].push_back(opencv_calibrate_charuco(spec.board, found[m], image_size) - truth);
     }
@@ -100,8 +109,11 @@ nlohmann::json run_calibration(Mode mode, std::uint64_t seed, std::ostream& out)
       << "| method | fx | fy | cx | cy |\n|---|---|---|---|---|\n";
   nlohmann::json cells = nlohmann::json::array();
   const char* names[] = {"fx", "fy", "cx", "cy"};
-  for (std::size_t m = 0; m < methods.size(); ++m) {
-    const std::string name = m == 0 ? "waymark" : "calibrateCameraCharuco on " + methods[m]->name();
+  for (std::size_t m = 0; m < errors.size(); ++m) {
+    const std::string name = m == 0 ? std::string("waymark")
+                             : m < methods.size()
+                                 ? "calibrateCameraCharuco on " + methods[m]->name()
+                                 : "control: calibrate() on the true corners";
     nlohmann::json cell = {{"method", name}};
     out << "| " << name << " |";
     for (int p = 0; p < 4; ++p) {
