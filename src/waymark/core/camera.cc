@@ -110,17 +110,9 @@ std::optional<Eigen::Vector2d> Camera::project(const Eigen::Vector3d& point_in_c
 }
 
 Eigen::Vector2d Camera::distort_normalized(const Eigen::Vector2d& normalized) const {
-  const auto& d = distortion_;
-  const double x = normalized.x();
-  const double y = normalized.y();
-  const double r2 = x * x + y * y;
-  const double r4 = r2 * r2;
-  const double r6 = r4 * r2;
-  const double radial =
-      (1 + d.k1 * r2 + d.k2 * r4 + d.k3 * r6) / (1 + d.k4 * r2 + d.k5 * r4 + d.k6 * r6);
-  const double xd = x * radial + 2 * d.p1 * x * y + d.p2 * (r2 + 2 * x * x);
-  const double yd = y * radial + d.p1 * (r2 + 2 * y * y) + 2 * d.p2 * x * y;
-  return {fx_ * xd + cx_, fy_ * yd + cy_};
+  const std::array<double, 2> distorted =
+      distort_normalized_point(distortion_, normalized.x(), normalized.y());
+  return {fx_ * distorted[0] + cx_, fy_ * distorted[1] + cy_};
 }
 
 Eigen::Vector2d Camera::undistort_to_normalized(const Eigen::Vector2d& pixel) const {

@@ -20,6 +20,20 @@ struct Distortion {
   std::array<double, 8> opencv_order() const { return {k1, k2, p1, p2, k3, k4, k5, k6}; }
 };
 
+// The distortion formula, once: undistorted normalised (x, y) = (X/Z, Y/Z) -> distorted
+// normalised coordinates. Templated so that automatic differentiation (Ceres' Jets, in
+// maps/internal/) runs through the same formula as Camera::distort_normalized.
+template <typename T>
+std::array<T, 2> distort_normalized_point(const Distortion& d, const T& x, const T& y) {
+  const T r2 = x * x + y * y;
+  const T r4 = r2 * r2;
+  const T r6 = r4 * r2;
+  const T radial =
+      (1.0 + d.k1 * r2 + d.k2 * r4 + d.k3 * r6) / (1.0 + d.k4 * r2 + d.k5 * r4 + d.k6 * r6);
+  return {x * radial + 2.0 * d.p1 * x * y + d.p2 * (r2 + 2.0 * x * x),
+          y * radial + d.p1 * (r2 + 2.0 * y * y) + 2.0 * d.p2 * x * y};
+}
+
 class Camera {
  public:
   // Widest or tallest image a camera may have: beyond any sensor, and five times a 4K frame's

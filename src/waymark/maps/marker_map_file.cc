@@ -7,6 +7,7 @@
 #include <yaml-cpp/yaml.h>
 
 #include <waymark/core/error.h>
+#include <waymark/io/atomic_file.h>
 #include <waymark/io/yaml_fields.h>
 #include <waymark/markers/marker_geometry.h>
 
@@ -128,7 +129,52 @@ MarkerMap parse_root(const YamlFields& f, const YAML::Node& root) {
   return map;
 }
 
+// 17 significant digits bring every double back exactly (max_digits10).
+constexpr int kRoundTripDigits = 17;
+
+void emit_numbers(YAML::Emitter& out, const double* values, int count) {
+  out << YAML::Flow << YAML::BeginSeq;
+  for (int i = 0; i < count; ++i) out << values[i];
+  out << YAML::EndSeq;
+}
+
+void emit_marker(YAML::Emitter& out, const MapMarker& m) {
+  out << YAML::BeginMap;
+  out << YAML::Key << "family" << YAML::Value << std::string(m.family->name());
+  out << YAML::Key << "id" << YAML::Value << m.id;
+  out << YAML::Key << "side_m" << YAML::Value << m.side_m;
+  out << YAML::Key << "map_from_marker" << YAML::Value << YAML::Flow << YAML::BeginMap;
+  out << YAML::Key << "translation_m" << YAML::Value;
+  emit_numbers(out, m.map_from_marker.translation_m().data(), 3);
+  out << YAML::Key << "quaternion_wxyz" << YAML::Value;
+  const Eigen::Vector4d wxyz = m.map_from_marker.quaternion_wxyz();
+  emit_numbers(out, wxyz.data(), 4);
+  out << YAML::EndMap;
+  if (!m.metadata.empty()) {
+    // Every value quoted, so that text such as "7" or "yes" comes back as the same text.
+    out << YAML::Key << "metadata" << YAML::Value << YAML::Flow << YAML::BeginMap;
+    for (const auto& [key, value] : m.metadata) {
+      out << YAML::Key << YAML::DoubleQuoted << key << YAML::Value << YAML::DoubleQuoted << value;
+    }
+    out << YAML::EndMap;
+  }
+  out << YAML::EndMap;
+}
+
 }  // namespace
+
+std::string marker_map_yaml(const MarkerMap& map) {
+  YAML::Emitter out;
+  out.SetDoublePrecision(kRoundTripDigits);
+  out << YAML::BeginMap << YAML::Key << "markers" << YAML::Value << YAML::BeginSeq;
+  for (const MapMarker& m : map.markers()) emit_marker(out, m);
+  out << YAML::EndSeq << YAML::EndMap;
+  return std::string(out.c_str()) + "\n";
+}
+
+void save_marker_map(const MarkerMap& map, const std::filesystem::path& path) {
+  write_file_atomically(path, marker_map_yaml(map));
+}
 
 MarkerMap parse_marker_map_yaml(const std::string& yaml, const std::string& file_name) {
   try {

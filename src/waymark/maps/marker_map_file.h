@@ -1,5 +1,6 @@
 #pragma once
-// Marker map files: the YAML form of a MarkerMap (maps/marker_map.h). examples/maps/ holds an
+// Marker map files: the YAML form of a MarkerMap (maps/marker_map.h), read and written.
+// examples/maps/ holds an
 // example (a4_six_markers.yaml, the tests load it) and README.md there repeats this schema.
 //
 // Schema (units in the names; every field REQUIRED unless marked optional; an unknown field is an
@@ -37,5 +38,14 @@ MarkerMap load_marker_map(const std::filesystem::path& path);
 
 // The same from YAML text; `file_name` names it in errors.
 MarkerMap parse_marker_map_yaml(const std::string& yaml, const std::string& file_name);
+
+// The map as the schema above, side_m and metadata as given, every number with the 17
+// significant digits that bring back the same double: load_marker_map reads the same map back
+// (the quaternion renormalised, to within 1e-15).
+std::string marker_map_yaml(const MarkerMap& map);
+
+// Writes marker_map_yaml(map) to `path` atomically (io/atomic_file.h): a failure leaves a file
+// already there as it was. Throws IoError when the folder cannot be written.
+void save_marker_map(const MarkerMap& map, const std::filesystem::path& path);
 
 }  // namespace waymark

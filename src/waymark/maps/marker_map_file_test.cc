@@ -1,10 +1,13 @@
 #include <waymark/maps/marker_map_file.h>
 
+#include <random>
 #include <string>
 
 #include <gtest/gtest.h>
 
 #include <waymark/core/error.h>
+#include <waymark/io/temp_folder_test.h>
+#include <waymark/markers/test_rng_test.h>
 
 namespace waymark {
 namespace {
@@ -101,6 +104,56 @@ TEST(MarkerMapFile, EachBadCaseNamesItsLine) {
         << "expected '" << c.expected << "' in '" << message << "' for\n"
         << c.yaml;
   }
+}
+
+// Seeded random markers of two families, at any pose, with metadata that YAML would read as
+// something other than text if it were written bare.
+MarkerMap random_map(std::mt19937_64& rng) {
+  std::uniform_real_distribution<double> unit(-1, 1);
+  MarkerMap map;
+  for (int i = 0; i < 8; ++i) {
+    MapMarker m;
+    m.family = &marker_family(i % 2 == 0 ? "apriltag_36h11" : "aruco_6x6_250");
+    m.id = i;
+    m.side_m = 0.05 + 0.1 * std::abs(unit(rng));
+    const Eigen::Quaterniond q =
+        Eigen::Quaterniond(unit(rng), unit(rng), unit(rng), unit(rng)).normalized();
+    m.map_from_marker = Rigid3(q, {unit(rng), 10 * unit(rng), 1e-3 * unit(rng)});
+    if (i % 3 == 0) m.metadata = {{"bay", "7"}, {"lit", "yes"}, {"note", "a: \"b\", [c] # d"}};
+    map.add(std::move(m));
+  }
+  return map;
+}
+
+TEST(MarkerMapFile, SavedMapLoadsBackTheSame) {
+  std::mt19937_64 rng = testing::test_rng();
+  const MarkerMap map = random_map(rng);
+  const TempFolder folder;
+  const std::filesystem::path path = folder.path() / "map.yml";
+  save_marker_map(map, path);
+  const MarkerMap loaded = load_marker_map(path);
+  ASSERT_EQ(loaded.markers().size(), map.markers().size());
+  for (std::size_t i = 0; i < map.markers().size(); ++i) {
+    const MapMarker& a = map.markers()[i];
+    const MapMarker& b = loaded.markers()[i];
+    EXPECT_EQ(a.family, b.family);
+    EXPECT_EQ(a.id, b.id);
+    EXPECT_EQ(a.side_m, b.side_m);
+    EXPECT_EQ(a.map_from_marker.translation_m(), b.map_from_marker.translation_m());
+    // The loader renormalises the quaternion, which may change its last bit.
+    EXPECT_LT((a.map_from_marker.quaternion_wxyz() - b.map_from_marker.quaternion_wxyz())
+                  .lpNorm<Eigen::Infinity>(),
+              1e-15);
+    EXPECT_EQ(a.metadata, b.metadata);
+  }
+}
+
+TEST(MarkerMapFile, FailedSaveLeavesNoFile) {
+  const TempFolder folder;
+  const std::filesystem::path path = folder.path() / "missing_folder" / "map.yml";
+  std::mt19937_64 rng = testing::test_rng();
+  EXPECT_THROW(save_marker_map(random_map(rng), path), IoError);
+  EXPECT_FALSE(std::filesystem::exists(path));
 }
 
 TEST(MarkerMapFile, MissingFileIsAnIoError) {
