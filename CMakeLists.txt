@@ -28,6 +28,8 @@ find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(yaml-cpp REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(CLI11 REQUIRED)
+# Ceres 2.1 (Debian libceres-dev): the bundle adjustment of map building, in maps only.
+find_package(Ceres 2.1 REQUIRED)
 
 # Peers: only bench/ and the tests that compare against them use them, and each of those is left
 # out, with a message naming what is missing, where its peers are not found (waymark_peers_found).

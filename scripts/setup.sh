@@ -13,6 +13,7 @@ packages=(
   libcli11-dev
   nlohmann-json3-dev
   libyaml-cpp-dev
+  libceres-dev             # Ceres 2.1: the bundle adjustment of waymark map build (maps only)
   libgtest-dev libgmock-dev
   libbenchmark-dev
   opencv-doc               # real chessboard photos used by tests (examples/data)

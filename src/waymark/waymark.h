@@ -74,6 +74,7 @@
 #include <waymark/calib/sharpness.h>
 #include <waymark/calib/view_detection.h>
 
+#include <waymark/maps/map_builder.h>
 #include <waymark/maps/map_pose.h>
 #include <waymark/maps/marker_map.h>
 #include <waymark/maps/marker_map_file.h>
