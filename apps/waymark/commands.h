@@ -14,5 +14,6 @@ void add_print_command(CLI::App& app);
 void add_calibrate_command(CLI::App& app);
 void add_check_calibration_command(CLI::App& app);
 void add_demo_command(CLI::App& app);
+void add_map_command(CLI::App& app);
 
 }  // namespace waymark::cli

@@ -21,7 +21,7 @@ constexpr AddCommand kCommands[] = {
     waymark::cli::add_detect_command,    waymark::cli::add_pose_command,
     waymark::cli::add_render_command,    waymark::cli::add_print_command,
     waymark::cli::add_calibrate_command, waymark::cli::add_check_calibration_command,
-    waymark::cli::add_demo_command,
+    waymark::cli::add_demo_command,      waymark::cli::add_map_command,
 };
 
 constexpr int kExitFailure = 1;

@@ -168,6 +168,9 @@ TEST(MapBuilder, TwoWallsOfMarkersWithinAMillimetre) {
     EXPECT_LT(r.reprojection_rms_px, 0.5) << "id " << r.id;
   }
   EXPECT_LT(e.max_mm, 1.0);
+  // The initialisation alone (no adjustment) reaches max 0.122 mm, mean 0.051 mm here: what the
+  // adjustment adds must show.
+  EXPECT_LT(e.max_mm, 0.09);
   for (const ViewBuildReport& v : build.views) EXPECT_TRUE(v.posed) << v.name;
 }
 

@@ -1,5 +1,7 @@
 #include <waymark/maps/marker_map_file.h>
 
+#include <array>
+#include <charconv>
 #include <cmath>
 #include <fstream>
 #include <sstream>
@@ -129,12 +131,17 @@ MarkerMap parse_root(const YamlFields& f, const YAML::Node& root) {
   return map;
 }
 
-// 17 significant digits bring every double back exactly (max_digits10).
-constexpr int kRoundTripDigits = 17;
+// The shortest text that reads back as the same double (std::to_chars without a precision):
+// 0.05 stays 0.05, where 17 fixed digits would write 0.050000000000000003.
+std::string round_trip_text(double value) {
+  std::array<char, 32> text{};
+  const auto end = std::to_chars(text.data(), text.data() + text.size(), value).ptr;
+  return std::string(text.data(), end);
+}
 
 void emit_numbers(YAML::Emitter& out, const double* values, int count) {
   out << YAML::Flow << YAML::BeginSeq;
-  for (int i = 0; i < count; ++i) out << values[i];
+  for (int i = 0; i < count; ++i) out << round_trip_text(values[i]);
   out << YAML::EndSeq;
 }
 
@@ -142,7 +149,7 @@ void emit_marker(YAML::Emitter& out, const MapMarker& m) {
   out << YAML::BeginMap;
   out << YAML::Key << "family" << YAML::Value << std::string(m.family->name());
   out << YAML::Key << "id" << YAML::Value << m.id;
-  out << YAML::Key << "side_m" << YAML::Value << m.side_m;
+  out << YAML::Key << "side_m" << YAML::Value << round_trip_text(m.side_m);
   out << YAML::Key << "map_from_marker" << YAML::Value << YAML::Flow << YAML::BeginMap;
   out << YAML::Key << "translation_m" << YAML::Value;
   emit_numbers(out, m.map_from_marker.translation_m().data(), 3);
@@ -165,7 +172,6 @@ void emit_marker(YAML::Emitter& out, const MapMarker& m) {
 
 std::string marker_map_yaml(const MarkerMap& map) {
   YAML::Emitter out;
-  out.SetDoublePrecision(kRoundTripDigits);
   out << YAML::BeginMap << YAML::Key << "markers" << YAML::Value << YAML::BeginSeq;
   for (const MapMarker& m : map.markers()) emit_marker(out, m);
   out << YAML::EndSeq << YAML::EndMap;

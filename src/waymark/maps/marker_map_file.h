@@ -39,9 +39,9 @@ MarkerMap load_marker_map(const std::filesystem::path& path);
 // The same from YAML text; `file_name` names it in errors.
 MarkerMap parse_marker_map_yaml(const std::string& yaml, const std::string& file_name);
 
-// The map as the schema above, side_m and metadata as given, every number with the 17
-// significant digits that bring back the same double: load_marker_map reads the same map back
-// (the quaternion renormalised, to within 1e-15).
+// The map as the schema above, side_m and metadata as given, every number in the shortest text
+// that reads back as the same double: load_marker_map reads the same map back (the quaternion
+// renormalised, to within 1e-15).
 std::string marker_map_yaml(const MarkerMap& map);
 
 // Writes marker_map_yaml(map) to `path` atomically (io/atomic_file.h): a failure leaves a file
