@@ -18,6 +18,8 @@
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
+#include <waymark/maps/marker_map_file.h>
+
 namespace {
 
 namespace fs = std::filesystem;
@@ -875,6 +877,92 @@ TEST_F(CliTest, DemoTracksTheWholeSequenceWithinTheAccuracyPromise) {
   // The distance shrinks from 3 m to 0.5 m along the sequence.
   EXPECT_NEAR(lines.front()["boards"][0]["distance_m"].get<double>(), 3.0, 0.1);
   EXPECT_NEAR(lines.back()["boards"][0]["distance_m"].get<double>(), 0.5, 0.05);
+}
+
+// The example sheet rendered twice from one viewpoint, marker 5 slid 20 mm in the second frame:
+// the map of the other five, in marker 0's frame, as the sheet's layout gives it, and marker 5
+// named as moved, in the text report and in the JSON one.
+TEST_F(CliTest, MapBuildWritesTheMapAndNamesTheMovedMarker) {
+  const fs::path source = WAYMARK_SOURCE_DIR;
+  ASSERT_EQ(run("render " + (source / "examples/scenes/a4_map.yaml").string() + " -o " +
+                (dir_ / "a4").string())
+                .exit_code,
+            0);
+  const fs::path map_file = dir_ / "built.yml";
+  const std::string args = "map build --camera " +
+                           (source / "examples/scenes/markers_desk_camera.yml").string() +
+                           " --family apriltag_36h11 --side 50mm --anchor 0 -o " +
+                           map_file.string() + " " + (dir_ / "a4").string();
+  const CliRun r = run(args);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.out.find("apriltag_36h11 id 5: left out: moved between photos"), std::string::npos)
+      << r.out;
+  EXPECT_NE(r.err.find("wrote " + map_file.string() + " (5 markers)"), std::string::npos) << r.err;
+  const waymark::MarkerMap map = waymark::load_marker_map(map_file);
+  ASSERT_EQ(map.markers().size(), 5u);
+  EXPECT_EQ(map.markers()[0].id, 0);
+  // examples/maps/a4_six_markers.yaml: centres 117.5 mm apart along x, 150 mm along y.
+  const double expected_in_anchor_m[5][2] = {
+      {0, 0}, {0.1175, 0}, {0.235, 0}, {0, -0.15}, {0.1175, -0.15}};
+  for (int i = 0; i < 5; ++i) {
+    const auto& t = map.markers()[i].map_from_marker.translation_m();
+    EXPECT_EQ(map.markers()[i].id, i);
+    EXPECT_NEAR(t.x(), expected_in_anchor_m[i][0], 2e-3) << "id " << i;
+    EXPECT_NEAR(t.y(), expected_in_anchor_m[i][1], 2e-3) << "id " << i;
+  }
+  const CliRun json = run(args + " --json");
+  ASSERT_EQ(json.exit_code, 0) << json.err;
+  const auto report = nlohmann::json::parse(json.out);
+  ASSERT_EQ(report["markers"].size(), 6u);
+  EXPECT_EQ(report["markers"][5]["id"], 5);
+  EXPECT_EQ(report["markers"][5]["status"], "moved");
+  EXPECT_EQ(report["markers"][5]["disagreeing_views"].size(), 2u);
+  EXPECT_EQ(report["views"].size(), 2u);
+}
+
+// A build that cannot be made: "error: " naming why, exit 2, and the -o file as it was (or
+// none, when there was none).
+TEST_F(CliTest, FailedMapBuildLeavesTheMapFileAsItWas) {
+  const fs::path source = WAYMARK_SOURCE_DIR;
+  ASSERT_EQ(run("render " + (source / "examples/scenes/a4_map.yaml").string() + " -o " +
+                (dir_ / "a4").string())
+                .exit_code,
+            0);
+  const std::string camera =
+      " --camera " + (source / "examples/scenes/markers_desk_camera.yml").string();
+  const std::string photos = " " + (dir_ / "a4").string();
+  struct Case {
+    std::string args;
+    std::string message_part;
+  };
+  for (const Case& c : {
+           Case{"--family apriltag_36h11 --side 50mm --anchor 9" + photos,
+                "the anchor, apriltag_36h11 id 9, is in none of the 2 images"},
+           Case{"--family apriltag_36h11 --side 50mm --anchor 0 " +
+                    (dir_ / "a4" / "frame_0000.png").string(),
+                "a map needs at least 2 images"},
+           Case{"--family apriltag_99h9 --side 50mm --anchor 0" + photos,
+                "unknown marker family 'apriltag_99h9'"},
+       }) {
+    for (const bool existing : {true, false}) {
+      const fs::path map_file = dir_ / "map.yml";
+      fs::remove(map_file);
+      if (existing) std::ofstream(map_file) << "a map the user had\n";
+      const CliRun r = run("map build" + camera + " -o " + map_file.string() + " " + c.args);
+      EXPECT_EQ(r.exit_code, 2) << c.args << "\n" << r.err;
+      EXPECT_EQ(r.err.rfind("error: ", 0), 0u) << c.args << "\n" << r.err;
+      EXPECT_NE(r.err.find(c.message_part), std::string::npos) << c.args << "\n" << r.err;
+      EXPECT_TRUE(r.out.empty()) << r.out;
+      if (existing) {
+        std::ifstream in(map_file);
+        std::stringstream kept;
+        kept << in.rdbuf();
+        EXPECT_EQ(kept.str(), "a map the user had\n") << c.args;
+      } else {
+        EXPECT_FALSE(fs::exists(map_file)) << c.args;
+      }
+    }
+  }
 }
 
 }  // namespace
