@@ -12,4 +12,5 @@ if(WAYMARK_BUILD_TESTS)
   waymark_add_test(maps map_pose_test.cc DEPENDS waymark_sim)
   # Rendered photos of two walls of markers (tests may use any module).
   waymark_add_test(maps map_builder_test.cc DEPENDS waymark_sim)
+  waymark_add_test(maps internal/map_initialisation_test.cc)
 endif()

@@ -190,6 +190,10 @@ TEST(MapBuilder, MarkerMovedBetweenPhotosIsNamedAndLeftOut) {
   EXPECT_EQ(moved->outcome, MarkerOutcome::kMoved);
   std::printf("moved marker %d: %zu of %zu views disagree, RMS %.2f px\n", kMovedId,
               moved->disagreeing_views.size(), moved->views.size(), moved->reprojection_rms_px);
+  for (const auto& [view, rms_px] : moved->disagreeing_views) {
+    std::printf("  %s: %.2f px\n", build.views[view].name.c_str(), rms_px);
+    EXPECT_LT(view, std::size_t(kMovedInViews));  // only photos that show it moved disagree
+  }
   EXPECT_FALSE(moved->disagreeing_views.empty());
   EXPECT_EQ(build.map.find(family(), kMovedId), nullptr);
   EXPECT_EQ(build.map.markers().size(), std::size_t(kMarkers - 1));

@@ -101,7 +101,6 @@ MapAdjustment adjust_map(BuildProblem& problem, double huber_px, bool with_covar
   ceres::Solve(options, &solver_problem, &summary);
 
   MapAdjustment result;
-  result.converged = summary.termination_type == ceres::CONVERGENCE;
   for (std::size_t v = 0; v < problem.views.size(); ++v) {
     if (problem.views[v].posed) problem.views[v].camera_from_map = from_block(blocks.views[v]);
   }

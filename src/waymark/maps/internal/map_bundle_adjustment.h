@@ -11,7 +11,6 @@
 namespace waymark::internal {
 
 struct MapAdjustment {
-  bool converged = false;
   // With covariance: per marker (BuildProblem::markers' order) the covariance of its centre in
   // the map frame for a corner noise of 1 px per coordinate, m^2 (scale by sigma^2); zero for
   // the anchor and for markers not in use. Empty when Ceres could not compute it (a rank-
