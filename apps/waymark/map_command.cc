@@ -111,7 +111,8 @@ void add_build_command(CLI::App& map) {
                   "map file to write (YAML, examples/maps/README.md); a failed build leaves a "
                   "file already there as it was")
       ->required();
-  add_inputs_option(*cmd, args->inputs);
+  // Not add_inputs_option: a live camera (camera:N) gives no set of photos to adjust.
+  cmd->add_option("inputs", args->inputs, "image files, folders or video files")->required();
   cmd->add_flag("--json", args->json, "print the report as JSON instead of text");
   add_full_precision_flag(*cmd, args->full_precision);
   cmd->add_option("--moved-px", args->moved_px,
