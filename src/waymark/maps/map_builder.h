@@ -133,8 +133,9 @@ struct MarkerMapBuild {
 
 // Throws InvalidArgument for: options that fail validate(), fewer than 2 views, no markers
 // detected in any view, an anchor seen in no view (the message names the markers that were
-// seen), a side_m that is not positive. Markers that cannot be linked to the anchor, and moved
-// markers, are reported, not thrown.
+// seen), a side_m that is not positive, and an anchor whose own observations disagree (it
+// moved between photos: the map frame would move with it; choose another anchor). Markers that
+// cannot be linked to the anchor, and moved markers, are reported, not thrown.
 MarkerMapBuild build_marker_map(const Camera& camera, const std::vector<MapBuildView>& views,
                                 const MapBuildOptions& options);
 
