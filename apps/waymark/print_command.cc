@@ -1,12 +1,14 @@
 // waymark print --target SPEC -o FILE [--ids LIST] [--page fit|a4|letter] [--dpi N]: writes a
-// marker, a sheet of markers, a checkerboard or a ChArUco board at exact physical size as SVG, PDF
-// or PNG (chosen by FILE's extension). The layouts are documented in print/marker_sheet.h,
-// print/checkerboard_sheet.h and print/charuco_sheet.h, the formats in print/vector_page.h.
+// marker, a sheet of markers, a checkerboard, a ChArUco or a grid board at exact physical size as
+// SVG, PDF or PNG (chosen by FILE's extension). The layouts are documented in
+// print/marker_sheet.h, print/checkerboard_sheet.h, print/charuco_sheet.h and print/grid_sheet.h,
+// the formats in print/vector_page.h.
 
 #include <iostream>
 #include <memory>
 #include <string>
 #include <string_view>
+#include <variant>
 #include <vector>
 
 #include <waymark/boards/target_spec.h>
@@ -16,6 +18,7 @@
 #include <waymark/markers/marker_spec.h>
 #include <waymark/print/charuco_sheet.h>
 #include <waymark/print/checkerboard_sheet.h>
+#include <waymark/print/grid_sheet.h>
 #include <waymark/print/marker_sheet.h>
 #include <waymark/print/vector_page.h>
 
@@ -78,18 +81,26 @@ void run_print(const PrintOptions& options) {
   } else if (options.target.starts_with("checkerboard:")) {
     page = checkerboard_sheet_for(options, paper).page;
     what = "checkerboard";
-  } else if (options.target.starts_with("charuco:")) {
+  } else if (is_board_spec(options.target)) {
     if (!options.ids.empty()) {
       throw InvalidArgument("--ids applies to marker targets, not to '" + options.target + "'");
     }
-    page = charuco_sheet(std::get<CharucoBoardSpec>(parse_board_spec(options.target)), paper).page;
-    what = "charuco board";
+    const BoardSpec board = parse_board_spec(options.target);
+    if (const auto* charuco = std::get_if<CharucoBoardSpec>(&board)) {
+      page = charuco_sheet(*charuco, paper).page;
+      what = "charuco board";
+    } else {
+      page = grid_sheet(std::get<GridBoardSpec>(board), paper).page;
+      what = "grid board";
+    }
   } else {
-    throw InvalidArgument("target '" + options.target +
-                          "' is not printable; expected marker:FAMILY:ID:SIDE (e.g. "
-                          "marker:aruco_4x4_50:0:50mm), checkerboard:COLSxROWS:SQUARE (e.g. "
-                          "checkerboard:9x6:25mm) or charuco:COLSxROWS:SQUARE:MARKER:FAMILY (e.g. "
-                          "charuco:5x7:40mm:20mm:aruco_6x6_250)");
+    throw InvalidArgument(
+        "target '" + options.target +
+        "' is not printable; expected marker:FAMILY:ID:SIDE (e.g. "
+        "marker:aruco_4x4_50:0:50mm), checkerboard:COLSxROWS:SQUARE (e.g. "
+        "checkerboard:9x6:25mm), charuco:COLSxROWS:SQUARE:MARKER:FAMILY (e.g. "
+        "charuco:5x7:40mm:20mm:aruco_6x6_250) or grid:COLSxROWS:MARKER:GAP:FAMILY "
+        "(e.g. grid:3x2:50mm:67.5mm:apriltag_36h11)");
   }
   write_vector_page(options.out_file, page, write_options);
   std::cout << "wrote " << options.out_file << " (" << what << ", page "
@@ -120,12 +131,15 @@ std::string print_footer() {
 void add_print_command(CLI::App& app) {
   auto options = std::make_shared<PrintOptions>();
   CLI::App* print = app.add_subcommand(
-      "print", "Write a marker, a sheet of markers or a checkerboard at exact size (SVG/PDF/PNG)");
+      "print",
+      "Write a marker, a sheet of markers, a checkerboard or a board of markers at exact size "
+      "(SVG/PDF/PNG)");
   print
       ->add_option("--target", options->target,
                    "marker:FAMILY:ID:SIDE (SIDE the printed square, e.g. 80mm, or border=LENGTH; "
-                   "see below), checkerboard:COLSxROWS:SQUARE (inner corners) or "
-                   "charuco:COLSxROWS:SQUARE:MARKER:FAMILY (squares)")
+                   "see below), checkerboard:COLSxROWS:SQUARE (inner corners), "
+                   "charuco:COLSxROWS:SQUARE:MARKER:FAMILY (squares) or "
+                   "grid:COLSxROWS:MARKER:GAP:FAMILY (markers)")
       ->required();
   print
       ->add_option("-o,--out", options->out_file,

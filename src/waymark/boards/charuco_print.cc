@@ -2,11 +2,10 @@
 
 #include <cmath>
 
+#include <waymark/boards/internal/printed_marker.h>
 #include <waymark/core/error.h>
 #include <waymark/core/image_view.h>
 #include <waymark/markers/family.h>
-#include <waymark/markers/marker_geometry.h>
-#include <waymark/markers/marker_print.h>
 
 namespace waymark {
 namespace {
@@ -65,7 +64,6 @@ TargetPrint print_charuco_board(const CharucoBoardSpec& board, int px_per_cell,
   print.metres_per_pixel = board.marker_m / marker_px;
   const double s = print.metres_per_pixel;
   print.top_left_in_target_m = Eigen::Vector2d(-0.5 * width_px * s, 0.5 * height_px * s);
-  const std::array<Eigen::Vector3d, 4> corners = marker_corners_in_marker(board.marker_m);
   int id = 0;
   for (int row = 0; row < board.squares_y; ++row) {
     for (int col = 0; col < board.squares_x; ++col) {
@@ -75,15 +73,8 @@ TargetPrint print_charuco_board(const CharucoBoardSpec& board, int px_per_cell,
         print.gray(square).setTo(0);
         continue;
       }
-      const TargetPrint marker = print_marker(family, id++, board.marker_m, px_per_cell, 0);
-      marker.gray.copyTo(
-          print.gray(cv::Rect(square.x + inset_px, square.y + inset_px, marker_px, marker_px)));
-      // The marker's centre in the board frame (print rows grow downward, y upward).
-      const Eigen::Vector3d centre(
-          (square.x + 0.5 * square_px) * s + print.top_left_in_target_m.x(),
-          print.top_left_in_target_m.y() - (square.y + 0.5 * square_px) * s, 0);
-      for (const Eigen::Vector3d& corner : corners)
-        print.keypoints_in_target.push_back(centre + corner);
+      internal::add_printed_marker(print, family, id++, px_per_cell, square.x + inset_px,
+                                   square.y + inset_px);
     }
   }
   return print;

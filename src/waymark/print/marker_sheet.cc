@@ -10,6 +10,7 @@
 #include <waymark/core/error.h>
 #include <waymark/core/units.h>
 #include <waymark/markers/marker_geometry.h>
+#include <waymark/print/board_page.h>
 
 namespace waymark {
 namespace {
@@ -139,11 +140,7 @@ MarkerSheet marker_sheet(const MarkerFamily& family, std::span<const int> ids,
     const double slot_left = grid.placement.content_left_m + (i % grid.cols) * slot.width_m;
     const double slot_top = grid.placement.content_top_m + (i / grid.cols) * slot.height_m;
     const PlacedMarker placed{id, slot_left + slot.square_left_m, slot_top + slot.square_top_m};
-    const std::uint64_t code = family.code(id);
-    add_black_cell_runs(sheet.page, placed.left_m, placed.top_m, cell_m, cells, cells,
-                        [&](int col, int row) {
-                          return !family.is_white(code, {col, row});
-                        });
+    add_marker_cells(sheet.page, family, id, placed.left_m, placed.top_m, options.side_m);
     sheet.page.labels.push_back(PageText{label_of(family, id, options.side_m),
                                          slot_left + slot.label_left_m,
                                          slot_top + slot.label_baseline_m, kLabelFontSizeM});

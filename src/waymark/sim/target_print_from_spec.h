@@ -21,7 +21,9 @@ inline constexpr int kMarkerPrintPxPerCell = 4;
 // "marker:apriltag_36h11:7:80mm" -> the marker with its quiet zone, the printed square's corners
 // as keypoints (markers/marker_print.h).
 // "charuco:5x7:40mm:20mm:aruco_6x6_250" -> the board with half a square of white paper around it,
-// every marker's corners as keypoints (boards/charuco_print.h). Throws InvalidArgument
+// every marker's corners as keypoints (boards/charuco_print.h).
+// "grid:3x2:50mm:67.5mm:apriltag_36h11" -> the board with a gap of white paper around it, every
+// marker's corners as keypoints (boards/grid_print.h). Throws InvalidArgument
 // naming the spec and the forms accepted when the text is no known target.
 TargetPrint target_print_from_spec(std::string_view spec);
 
