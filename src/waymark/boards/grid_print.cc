@@ -1,6 +1,5 @@
 #include <waymark/boards/grid_print.h>
 
-#include <algorithm>
 #include <cmath>
 #include <string>
 
@@ -18,17 +17,18 @@ void require(bool ok, const std::string& message) {
 
 }  // namespace
 
-TargetPrint print_grid_board(const GridBoardSpec& board, int px_per_cell, double margin_gaps) {
+TargetPrint print_grid_board(const GridBoardSpec& board, int px_per_cell, double margin_cells) {
   board.validate();
   require(px_per_cell >= 1, "px_per_cell must be at least 1");
-  require(std::isfinite(margin_gaps) && margin_gaps >= 0, "margin_gaps must be zero or positive");
+  require(std::isfinite(margin_cells) && margin_cells >= 0,
+          "margin_cells must be zero or positive");
   const MarkerFamily& family = marker_family(board.family);
   const int marker_px = family.grid_cells() * px_per_cell;
   const double px_per_m = marker_px / board.marker_m;
   // Checked in floating point before anything is rounded to int: a gap huge beside the marker
   // would overflow it.
   const double gap_px_estimate = board.gap_m * px_per_m;
-  const double margin_px_estimate = std::max(margin_gaps * gap_px_estimate, 1.0 * px_per_cell);
+  const double margin_px_estimate = margin_cells * px_per_cell;
   const double pixels_estimate =
       (board.markers_x * (marker_px + gap_px_estimate) + 2 * margin_px_estimate) *
       (board.markers_y * (marker_px + gap_px_estimate) + 2 * margin_px_estimate);

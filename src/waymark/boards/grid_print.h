@@ -13,8 +13,8 @@ namespace waymark {
 // Print pixels per marker cell that print_grid_board uses when the caller does not choose.
 inline constexpr int kGridPrintPxPerCell = 6;
 
-// The board with a white margin of `margin_gaps` gaps on every side, but at least one marker
-// cell (the markers' quiet zone), rounded to whole print pixels. Each marker cell is
+// The board with a white margin of `margin_cells` marker cells on every side (the markers' quiet
+// zone; two, as waymark print's sheet has), in whole print pixels. Each marker cell is
 // `px_per_cell` print pixels and the gap the whole number of print pixels nearest to gap_m, so
 // the gap as printed may differ from the spec by up to half a print pixel; metres_per_pixel makes
 // the marker exactly marker_m. The keypoints are where the markers are drawn: every marker's
@@ -23,6 +23,6 @@ inline constexpr int kGridPrintPxPerCell = 6;
 // margin or an image of more than kMaxImagePixels (core/image_view.h; a gap huge beside the
 // marker).
 TargetPrint print_grid_board(const GridBoardSpec& board, int px_per_cell = kGridPrintPxPerCell,
-                             double margin_gaps = 1.0);
+                             double margin_cells = 2.0);
 
 }  // namespace waymark

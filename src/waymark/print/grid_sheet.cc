@@ -1,20 +1,13 @@
 #include <waymark/print/grid_sheet.h>
 
-#include <algorithm>
 #include <string>
 #include <utility>
 
 #include <waymark/core/units.h>
 #include <waymark/markers/family.h>
-#include <waymark/markers/marker_print.h>
 #include <waymark/print/board_page.h>
 
 namespace waymark {
-
-double grid_sheet_margin_m(const GridBoardSpec& board) {
-  const double cell_m = board.marker_m / marker_family(board.family).grid_cells();
-  return std::max(board.gap_m, kDefaultQuietZoneCells * cell_m);
-}
 
 GridSheet grid_sheet(const GridBoardSpec& board, const Paper& paper) {
   board.validate();
@@ -26,7 +19,7 @@ GridSheet grid_sheet(const GridBoardSpec& board, const Paper& paper) {
   const double pitch_m = board.marker_m + board.gap_m;
   FramedBoardPage framed = framed_board_page(
       board.markers_x * pitch_m - board.gap_m, board.markers_y * pitch_m - board.gap_m,
-      grid_sheet_margin_m(board), label, paper, "grid board");
+      kGridSheetMarginCells * board.marker_m / family.grid_cells(), label, paper, "grid board");
 
   GridSheet sheet{std::move(framed.page), framed.board_left_m, framed.board_top_m};
   for (int id = 0; id < board.marker_count(); ++id) {

@@ -13,6 +13,7 @@
 #include <waymark/boards/grid_print.h>
 #include <waymark/core/error.h>
 #include <waymark/core/image_view.h>
+#include <waymark/markers/family.h>
 #include <waymark/pose/board_pose.h>
 #include <waymark/sim/renderer.h>
 
@@ -66,8 +67,8 @@ void expect_board_pose(const GridBoardSpec& board, const RenderedImage& image,
   EXPECT_LT(solved.rotation().angularDistance(truth.rotation()) * 180 / std::numbers::pi, 0.3);
 }
 
-// Printed on A4 (in landscape: 200 mm wide with its margins), the page rendered as a target is the board of its spec: every marker found with
-// its id, and the board's pose that of the page's board.
+// Printed on A4 (in landscape: 200 mm wide with its margins), the page rendered as a target is the
+// board of its spec: every marker found with its id, and the board's pose that of the page's board.
 TEST(GridSheet, PrintedPageRenderedIsTheBoardOfTheSpec) {
   const GridBoardSpec board{4, 3, 0.035, 0.012, "aruco_6x6_250"};
   const GridSheet sheet = grid_sheet(board, parse_paper("a4"));
@@ -84,10 +85,18 @@ TEST(GridSheet, RendererPrintIsTheBoardOfTheSpec) {
   expect_board_pose(board, rendered_view(print_grid_board(board), truth), truth);
 }
 
-TEST(GridSheet, MarginIsAGapButNoLessThanAQuietZone) {
-  EXPECT_DOUBLE_EQ(grid_sheet_margin_m({2, 2, 0.04, 0.01, "aruco_6x6_250"}), 0.01);
-  // aruco_6x6_250's printed square is 8 cells: a 1 mm gap leaves less than one 5 mm cell.
-  EXPECT_DOUBLE_EQ(grid_sheet_margin_m({2, 2, 0.04, 0.001, "aruco_6x6_250"}), 0.005);
+// The AGV study's sheet (issue 14): 3 markers of 50 mm at 117.5 mm centres, 285 mm with their
+// gaps, fits A4 in landscape only without the 10 mm paper margins.
+TEST(GridSheet, MarginIsTwoCells) {
+  const GridBoardSpec board{3, 1, 0.05, 0.0675, "apriltag_36h11"};
+  const GridSheet sheet = grid_sheet(board, parse_paper("fit"));
+  // apriltag_36h11's printed square is 8 cells: 2 cells are 12.5 mm.
+  ASSERT_EQ(marker_family("apriltag_36h11").grid_cells(), 8);
+  EXPECT_NEAR(sheet.board_left_m, 0.0125, 1e-12);
+  EXPECT_NEAR(sheet.board_top_m, 0.0125, 1e-12);
+  EXPECT_NEAR(sheet.page.width_m, 0.285 + 0.025, 1e-12);
+  EXPECT_NEAR(sheet.page.height_m, 0.050 + 0.025 + kLabelBandM, 1e-12);
+  EXPECT_THROW(grid_sheet(board, parse_paper("a4")), InvalidArgument);
 }
 
 TEST(GridSheet, TooBigForThePaperSaysSo) {
