@@ -4,8 +4,10 @@
 
 #include <iostream>
 
+#include <waymark/boards/target_spec.h>
 #include <waymark/io/frame_source.h>
 #include <waymark/io/result_writer.h>
+#include <waymark/sim/board_file.h>
 
 namespace waymark::cli {
 
@@ -15,6 +17,15 @@ CLI::Option* add_checkerboard_target_option(CLI::App& cmd, std::string& target, 
                                        "e.g. checkerboard:9x6:25mm");
   if (required) option->required();
   return option;
+}
+
+BoardSpec load_board_target(const std::string& target) {
+  if (!is_yaml_target(target)) return parse_board_spec(target);
+  try {
+    return load_board_file(target);
+  } catch (const FormatError& e) {
+    throw InvalidArgument(e.what());
+  }
 }
 
 void add_camera_option(CLI::App& cmd, std::string& camera_file) {

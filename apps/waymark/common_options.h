@@ -11,6 +11,7 @@
 #include <CLI/CLI.hpp>
 #include <nlohmann/json.hpp>
 
+#include <waymark/boards/marker_board.h>
 #include <waymark/calib/view_detection.h>
 #include <waymark/core/error.h>
 
@@ -47,6 +48,10 @@ inline constexpr const char* kExitCodesHelp =
 // `required` false for commands that can look for other targets instead (detect --family).
 CLI::Option* add_checkerboard_target_option(CLI::App& cmd, std::string& target,
                                             bool required = true);
+// A board of markers from --target: its spec string (boards/target_spec.h) or its board file
+// (sim/board_file.h, a target ending in .yaml or .yml). A bad spec or a bad value in the file is
+// an InvalidArgument naming it (exit 2), an unreadable file an IoError (exit 1).
+BoardSpec load_board_target(const std::string& target);
 void add_camera_option(CLI::App& cmd, std::string& camera_file);
 void add_inputs_option(CLI::App& cmd, std::vector<std::string>& inputs);
 // --views N: how many views with a board calibrate and check-calibration collect before they stop

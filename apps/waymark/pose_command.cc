@@ -1,5 +1,5 @@
 // waymark pose --camera FILE --target checkerboard:COLSxROWS:SQUARE | marker:FAMILY:SIDE |
-//   charuco:... | grid:... | MAP.yaml INPUT...
+//   charuco:... | grid:... | BOARD.yaml | MAP.yaml INPUT...
 // Detects the target and solves its pose in the camera frame in every frame: camera_from_board
 // (--smooth filters a checkerboard's), or camera_from_marker for every marker of the family, with
 // both solutions of the planar ambiguity and the pose's standard deviations, or camera_from_map
@@ -16,6 +16,7 @@
 #include <waymark/io/camera_file.h>
 #include <waymark/io/frame_source.h>
 #include <waymark/markers/marker_spec.h>
+#include <waymark/sim/board_file.h>
 
 #include "board_run.h"
 #include "checkerboard_run.h"
@@ -28,10 +29,6 @@ namespace waymark::cli {
 namespace {
 
 constexpr std::string_view kMarkerPrefix = "marker:";
-
-bool is_map_file(std::string_view target) {
-  return target.ends_with(".yaml") || target.ends_with(".yml");
-}
 
 struct PoseArgs {
   std::string camera_file;
@@ -80,7 +77,7 @@ void run_marker_board_pose(const PoseArgs& args) {
         "markers (charuco:, grid:) gives JSON lines");
   }
   BoardRunOptions options{args.target,
-                          parse_board_spec(args.target),
+                          load_board_target(args.target),
                           load_camera(args.camera_file),
                           args.full_precision,
                           {}};
@@ -115,9 +112,9 @@ void add_pose_command(CLI::App& app) {
                   "printed SIDE wide (e.g. marker:apriltag_36h11:80mm), a board of markers: "
                   "charuco:COLSxROWS:SQUARE:MARKER:FAMILY (COLSxROWS squares, e.g. "
                   "charuco:5x7:40mm:20mm:aruco_6x6_250) or grid:COLSxROWS:MARKER:GAP:FAMILY "
-                  "(COLSxROWS markers, e.g. grid:5x7:40mm:10mm:aruco_6x6_250), or a marker map "
-                  "file MAP.yaml (.yaml or .yml; examples/maps/README.md): the camera's pose in "
-                  "the map")
+                  "(COLSxROWS markers, e.g. grid:5x7:40mm:10mm:aruco_6x6_250) or its board file "
+                  "BOARD.yaml (examples/boards/README.md), or a marker map file MAP.yaml (.yaml "
+                  "or .yml; examples/maps/README.md): the camera's pose in the map")
       ->required();
   add_inputs_option(*cmd, args->inputs);
   cmd->add_flag("--csv", args->csv, "write CSV instead of JSON lines");
@@ -142,14 +139,15 @@ void add_pose_command(CLI::App& app) {
       run_marker_poses(*args);
       return;
     }
-    if (is_map_file(args->target)) {
+    const bool board_file = is_yaml_target(args->target) && is_board_file(args->target);
+    if (is_yaml_target(args->target) && !board_file) {
       run_map_target(*args);
       return;
     }
     if (corner_sigma->count() > 0) {
       throw InvalidArgument("--corner-sigma is for marker targets (marker:FAMILY:SIDE, MAP.yaml)");
     }
-    if (is_board_spec(args->target)) {
+    if (board_file || is_board_spec(args->target)) {
       run_marker_board_pose(*args);
       return;
     }

@@ -21,6 +21,7 @@
 #include <waymark/print/grid_sheet.h>
 #include <waymark/print/marker_sheet.h>
 #include <waymark/print/vector_page.h>
+#include <waymark/sim/board_file.h>
 
 #include "commands.h"
 #include "common_options.h"
@@ -81,11 +82,11 @@ void run_print(const PrintOptions& options) {
   } else if (options.target.starts_with("checkerboard:")) {
     page = checkerboard_sheet_for(options, paper).page;
     what = "checkerboard";
-  } else if (is_board_spec(options.target)) {
+  } else if (is_board_spec(options.target) || is_yaml_target(options.target)) {
     if (!options.ids.empty()) {
       throw InvalidArgument("--ids applies to marker targets, not to '" + options.target + "'");
     }
-    const BoardSpec board = parse_board_spec(options.target);
+    const BoardSpec board = load_board_target(options.target);
     if (const auto* charuco = std::get_if<CharucoBoardSpec>(&board)) {
       page = charuco_sheet(*charuco, paper).page;
       what = "charuco board";
@@ -138,8 +139,9 @@ void add_print_command(CLI::App& app) {
       ->add_option("--target", options->target,
                    "marker:FAMILY:ID:SIDE (SIDE the printed square, e.g. 80mm, or border=LENGTH; "
                    "see below), checkerboard:COLSxROWS:SQUARE (inner corners), "
-                   "charuco:COLSxROWS:SQUARE:MARKER:FAMILY (squares) or "
-                   "grid:COLSxROWS:MARKER:GAP:FAMILY (markers)")
+                   "charuco:COLSxROWS:SQUARE:MARKER:FAMILY (squares), "
+                   "grid:COLSxROWS:MARKER:GAP:FAMILY (markers) or a board file BOARD.yaml "
+                   "(examples/boards/README.md)")
       ->required();
   print
       ->add_option("-o,--out", options->out_file,

@@ -566,6 +566,75 @@ TEST_F(CliTest, BadBoardTargetsAreUsageErrors) {
   }
 }
 
+// A grid board given by its board file: a scene names the file as its target (rendered by the
+// renderer's grid print), and pose --target BOARD.yaml finds the board where the scene put it.
+TEST_F(CliTest, PoseOfAGridBoardFileMatchesTheRenderedTruth) {
+  const fs::path source = WAYMARK_SOURCE_DIR;
+  const fs::path board_file = source / "examples/boards/a4_grid.yaml";
+  const fs::path scene = dir_ / "grid_scene.yaml";
+  std::ofstream(scene) << "camera: {fx: 560, fy: 560, cx: 319.5, cy: 239.5, width: 640, height: "
+                          "480, distortion: [-0.05, 0.01, 0, 0, 0]}\n"
+                          "targets:\n"
+                          "  - {name: grid, spec: \""
+                       << board_file.string()
+                       << "\", pose: {translation_m: [0.01, -0.005, 0.42], rpy_deg: [200, 12, "
+                          "4]}}\n"
+                          "background: {kind: texture, grey: 120, seed: 4}\n"
+                          "noise_sigma_grey: 2.0\n";
+  const CliRun render = run("render " + scene.string() + " -o " + (dir_ / "views").string());
+  ASSERT_EQ(render.exit_code, 0) << render.err;
+  const CliRun r =
+      run("pose --camera " + (source / "examples/scenes/markers_desk_camera.yml").string() +
+          " --target " + board_file.string() + " " + (dir_ / "views").string());
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto lines = json_lines(r.out);
+  ASSERT_EQ(lines.size(), 1u);
+  ASSERT_EQ(lines[0]["boards"].size(), 1u);
+  const auto& board = lines[0]["boards"][0];
+  ASSERT_TRUE(board["solved"].get<bool>()) << lines[0];
+  EXPECT_EQ(board["markers_used"].size(), 6u);
+  const double truth_tvec_m[] = {0.01, -0.005, 0.42};
+  for (int k = 0; k < 3; ++k) {
+    EXPECT_NEAR(board["camera_from_board"]["tvec_m"][k].get<double>(), truth_tvec_m[k], 1e-3)
+        << "axis " << k;
+  }
+}
+
+// A board file that cannot be used: "error: " naming the file, its line and what is wrong, exit 2
+// (a file that cannot be read: exit 1), nothing written.
+TEST_F(CliTest, BadBoardFilesAreRefusedWithTheirLine) {
+  const std::string camera_and_photo = " --camera " +
+                                       (kOpenCvData / "left_intrinsics.yml").string() + " " +
+                                       (kOpenCvData / "left01.jpg").string();
+  const std::string head = "type: grid\ncols: 3\nrows: 2\n";
+  struct Case {
+    std::string name;
+    std::string yaml;
+    std::string message_part;
+  };
+  for (const Case& c : {
+           Case{"missing.yaml", head + "marker_m: 0.05\nfamily: apriltag_36h11\n",
+                "missing.yaml:1: gap_m: missing"},
+           Case{"units.yaml", head + "marker_m: 0.05\ngap_m: 20mm\nfamily: apriltag_36h11\n",
+                "units.yaml:5: gap_m: '20mm' is not a number; lengths in board files are in "
+                "metres"},
+           Case{"type.yaml", "type: hexagon\n", "type.yaml:1: type: 'hexagon' is no board type"},
+       }) {
+    const fs::path file = dir_ / c.name;
+    std::ofstream(file) << c.yaml;
+    for (const std::string& args :
+         {"pose --target " + file.string() + camera_and_photo,
+          "print --target " + file.string() + " -o " + (dir_ / "board.svg").string()}) {
+      const CliRun r = run(args);
+      EXPECT_EQ(r.exit_code, 2) << args << "\n" << r.err;
+      EXPECT_EQ(r.err.rfind("error: ", 0), 0u) << args << "\n" << r.err;
+      EXPECT_NE(r.err.find(c.message_part), std::string::npos) << args << "\n" << r.err;
+      EXPECT_TRUE(r.out.empty()) << args << "\n" << r.out;
+    }
+  }
+  EXPECT_FALSE(fs::exists(dir_ / "board.svg"));
+}
+
 // A frame that cannot be read, whether it is the only input or one file of a folder, gets a
 // record with "error" in its place; the run goes on and exits 3. libjpeg's own words reach the
 // record, not the terminal.
@@ -761,6 +830,20 @@ TEST_F(CliTest, PrintWritesAChArUcoBoardAtExactSize) {
       run("print --target charuco:5x7:40mm:20mm:aruco_6x6_250 --page a4 -o " + svg.string());
   EXPECT_EQ(too_big.exit_code, 2);
   EXPECT_NE(too_big.err.find("charuco board needs 240 x 326 mm"), std::string::npos) << too_big.err;
+}
+
+TEST_F(CliTest, PrintWritesAGridBoardFromItsFileAtExactSize) {
+  const fs::path svg = dir_ / "grid.svg";
+  const CliRun r = run("print --target " +
+                       (fs::path(WAYMARK_SOURCE_DIR) / "examples/boards/a4_grid.yaml").string() +
+                       " -o " + svg.string());
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.out.find("grid board"), std::string::npos) << r.out;
+  std::ifstream in(svg);
+  std::stringstream text;
+  text << in.rdbuf();
+  // 3 markers of 50 mm and 2 gaps of 20 mm, plus two cells (12.5 mm) of margin on each side.
+  EXPECT_NE(text.str().find("width=\"215mm\""), std::string::npos) << text.str().substr(0, 300);
 }
 
 TEST_F(CliTest, PrintOfABorderSideWritesTheLargerPrintedSquareAndSaysBoth) {

@@ -1,5 +1,6 @@
 waymark_add_module(sim
   SOURCES
+    board_file.cc
     ground_truth_json.cc
     internal/background.cc
     internal/image_effects.cc
@@ -22,6 +23,7 @@ if(WAYMARK_BUILD_TESTS)
   waymark_add_test(sim renderer_test.cc)
   waymark_add_test(sim ray_grid_test.cc)
   waymark_add_test(sim scene_file_test.cc)
+  waymark_add_test(sim board_file_test.cc)
   waymark_add_test(sim marker_views_test.cc)
   waymark_add_test(sim charuco_views_test.cc)
   waymark_add_test(sim marker_object_views_test.cc)

@@ -14,6 +14,7 @@
 #include <waymark/core/image_view.h>
 #include <waymark/io/atomic_file.h>
 #include <waymark/io/yaml_fields.h>
+#include <waymark/sim/board_file.h>
 #include <waymark/sim/ground_truth_json.h>
 #include <waymark/sim/renderer.h>
 #include <waymark/sim/target_print_from_spec.h>
@@ -75,7 +76,15 @@ Rigid3 parse_pose(const YamlFields& f, const YAML::Node& node, const std::string
   return Rigid3::from_rvec_tvec(f.vector3(rvec, field + ".rvec"), t);
 }
 
-std::vector<SceneTarget> parse_targets(const YamlFields& f, const YAML::Node& node) {
+// A target's spec, or the board file it names (sim/board_file.h), relative to the scene file's
+// folder. A bad board file is a FormatError naming its own line.
+TargetPrint target_print(const std::string& spec, const std::filesystem::path& base_folder) {
+  if (is_yaml_target(spec)) return board_print(load_board_file(base_folder / spec));
+  return target_print_from_spec(spec);
+}
+
+std::vector<SceneTarget> parse_targets(const YamlFields& f, const YAML::Node& node,
+                                       const std::filesystem::path& base_folder) {
   if (!node.IsSequence()) f.fail(node, "targets", "expected a list of targets");
   std::vector<SceneTarget> targets;
   std::set<std::string> names;
@@ -90,8 +99,9 @@ std::vector<SceneTarget> parse_targets(const YamlFields& f, const YAML::Node& no
       f.fail(name, field + ".name", "'" + target.name + "' must be non-empty and unique");
     }
     const YAML::Node spec = f.require(entry, field, "spec");
-    target.print = at_line(f, spec, field + ".spec",
-                           [&] { return target_print_from_spec(f.text(spec, field + ".spec")); });
+    target.print = at_line(f, spec, field + ".spec", [&] {
+      return target_print(f.text(spec, field + ".spec"), base_folder);
+    });
     target.camera_from_target = parse_pose(f, f.require(entry, field, "pose"), field + ".pose");
     targets.push_back(std::move(target));
   }
@@ -271,7 +281,7 @@ SceneSequence parse_root(const YamlFields& f, const YAML::Node& root,
   SceneSequence sequence;
   Scene& scene = sequence.scene;
   scene.camera = parse_camera(f, f.require(root, "", "camera"));
-  scene.targets = parse_targets(f, f.require(root, "", "targets"));
+  scene.targets = parse_targets(f, f.require(root, "", "targets"), base_folder);
   if (const YAML::Node n = root["background"]) {
     scene.background = parse_background(f, n, base_folder);
   }

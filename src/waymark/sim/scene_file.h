@@ -17,7 +17,9 @@
 //     distortion: [k1, k2, p1, p2, k3]   OpenCV order, 4, 5 or 8 numbers; default none
 //   targets:                       REQUIRED, a list (may be empty)
 //     - name: board                REQUIRED, unique; names the target in the ground truth
-//       spec: checkerboard:9x6:25mm   REQUIRED, sim/target_print_from_spec.h lists the forms
+//       spec: checkerboard:9x6:25mm   REQUIRED, sim/target_print_from_spec.h lists the forms;
+//                                  or a board file (sim/board_file.h), board.yaml, its path
+//                                  relative to the scene file's folder
 //       pose:                      REQUIRED, camera_from_target (target frame: origin at its
 //                                  centre, x right, y up, z out of the printed face)
 //         translation_m: [0, 0, 0.6]   REQUIRED, the target's centre in the camera frame, m

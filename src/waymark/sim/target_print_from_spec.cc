@@ -11,6 +11,13 @@
 
 namespace waymark {
 
+TargetPrint board_print(const BoardSpec& board) {
+  if (const auto* charuco = std::get_if<CharucoBoardSpec>(&board)) {
+    return print_charuco_board(*charuco);
+  }
+  return print_grid_board(std::get<GridBoardSpec>(board));
+}
+
 TargetPrint target_print_from_spec(std::string_view spec) {
   if (spec.starts_with("checkerboard:")) {
     return parse_checkerboard_spec(spec).print(kCheckerboardPrintPxPerSquare);
@@ -19,12 +26,7 @@ TargetPrint target_print_from_spec(std::string_view spec) {
     const MarkerSpec marker = parse_marker_spec(spec);
     return print_marker(*marker.family, marker.id, marker.side_m, kMarkerPrintPxPerCell);
   }
-  if (spec.starts_with("charuco:")) {
-    return print_charuco_board(std::get<CharucoBoardSpec>(parse_board_spec(spec)));
-  }
-  if (spec.starts_with("grid:")) {
-    return print_grid_board(std::get<GridBoardSpec>(parse_board_spec(spec)));
-  }
+  if (is_board_spec(spec)) return board_print(parse_board_spec(spec));
   throw InvalidArgument(
       "unknown target '" + std::string(spec) +
       "'; known targets: checkerboard:COLSxROWS:SQUARE (e.g. "

@@ -5,6 +5,7 @@
 
 #include <string_view>
 
+#include <waymark/boards/marker_board.h>
 #include <waymark/core/target_print.h>
 
 namespace waymark {
@@ -26,5 +27,9 @@ inline constexpr int kMarkerPrintPxPerCell = 4;
 // marker's corners as keypoints (boards/grid_print.h). Throws InvalidArgument
 // naming the spec and the forms accepted when the text is no known target.
 TargetPrint target_print_from_spec(std::string_view spec);
+
+// A board of markers' print, as target_print_from_spec gives it for the board's spec. Throws
+// InvalidArgument for a bad spec.
+TargetPrint board_print(const BoardSpec& board);
 
 }  // namespace waymark
