@@ -62,7 +62,19 @@ nlohmann::json fits_json(const std::vector<MapMarkerFit>& fits,
   return out;
 }
 
-nlohmann::json pose_json(const MapPose& pose, const std::vector<MarkerDetection>& markers) {
+nlohmann::json points_json(const MapFrameReport& report, const MarkerMap& map) {
+  nlohmann::json out = nlohmann::json::array();
+  for (std::size_t i = 0; i < report.points_px.size(); ++i) {
+    const std::optional<Eigen::Vector2d>& px = report.points_px[i];
+    out.push_back({{"name", map.points().at(i).name},
+                   {"position_px", px ? to_array(*px) : nlohmann::json()}});
+  }
+  return out;
+}
+
+nlohmann::json pose_json(const MapFrameReport& report, const MarkerMap& map) {
+  const MapPose& pose = *report.pose;
+  const std::vector<MarkerDetection>& markers = report.markers;
   const Rigid3& camera_from_map = pose.camera_from_map;
   const Rigid3 map_from_camera = camera_from_map.inverse();
   nlohmann::json out = {
@@ -72,7 +84,8 @@ nlohmann::json pose_json(const MapPose& pose, const std::vector<MarkerDetection>
       {"reprojection_rms_px", pose.reprojection_rms_px},
       {"ambiguous", pose.ambiguous},
       {"markers_used", fits_json(pose.used, markers)},
-      {"markers_rejected", fits_json(pose.rejected, markers)}};
+      {"markers_rejected", fits_json(pose.rejected, markers)},
+      {"points", points_json(report, map)}};
   add_transform(out, camera_from_map);
   add_sigma(out, pose.sigma, pose.corner_sigma_px);
   return out;
@@ -159,15 +172,14 @@ nlohmann::json to_json(const MapFrameReport& report, const MarkerMap& map) {
     not_in_map.push_back(
         {{"family", std::string(m.family->name())}, {"id", m.id}, {"corners_px", corners_json(m)}});
   }
-  nlohmann::json record = {
-      {"frame", report.frame},
-      {"source", report.source},
-      {"time_s", report.time_s},
-      {"detected", report.pose.has_value()},
-      {"detect_ms", report.detect_ms},
-      {"solve_ms", report.solve_ms},
-      {"map", report.pose ? pose_json(*report.pose, report.markers) : nlohmann::json()},
-      {"markers_not_in_map", std::move(not_in_map)}};
+  nlohmann::json record = {{"frame", report.frame},
+                           {"source", report.source},
+                           {"time_s", report.time_s},
+                           {"detected", report.pose.has_value()},
+                           {"detect_ms", report.detect_ms},
+                           {"solve_ms", report.solve_ms},
+                           {"map", report.pose ? pose_json(report, map) : nlohmann::json()},
+                           {"markers_not_in_map", std::move(not_in_map)}};
   if (!report.error.empty()) record["error"] = report.error;
   return record;
 }

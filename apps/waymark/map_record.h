@@ -8,17 +8,21 @@
 //        sigma_deg, corner_sigma_px, and
 //        markers_used / markers_rejected: [{family, id, reprojection_rms_px, metadata,
 //        corners_px}], a rejected marker's error being what shows it moved,
+//        points: [{name, position_px}] the map's points (marker_map_file.h) projected under the
+//        joint pose, position_px null for a point behind the camera (outside the image is kept:
+//        a robot steers toward a dock it does not see yet),
 //   markers_not_in_map: [{family, id, corners_px}] the map's families' markers the map lacks,
 //   error: set when the frame could not be read.
-// CSV: one row per map-family marker seen, the frame's joint pose repeated on each, then the
-// marker's family, id, status (used, rejected, not_in_map), its reprojection_rms_px under the
-// joint pose, its metadata as a JSON object and its corners; a frame without markers is one row
-// with those cells empty, so a stream has no gaps.
+// CSV: (the map's points are in the JSON only) one row per map-family marker seen, the frame's
+// joint pose repeated on each, then the marker's family, id, status (used, rejected, not_in_map),
+// its reprojection_rms_px under the joint pose, its metadata as a JSON object and its corners; a
+// frame without markers is one row with those cells empty, so a stream has no gaps.
 
 #include <optional>
 #include <string>
 #include <vector>
 
+#include <Eigen/Core>
 #include <nlohmann/json.hpp>
 
 #include <waymark/detect/marker_detector.h>
@@ -34,7 +38,10 @@ struct MapFrameReport {
   double solve_ms = 0;
   std::vector<MarkerDetection> markers;  // every detection of the map's families
   std::optional<MapPose> pose;           // its fits index into `markers`
-  std::string error;                     // set when the frame could not be read (Frame::error)
+  // With a pose, each of the map's points() projected under it (nullopt behind the camera), in
+  // the map's order; empty without a pose.
+  std::vector<std::optional<Eigen::Vector2d>> points_px;
+  std::string error;  // set when the frame could not be read (Frame::error)
 };
 
 nlohmann::json to_json(const MapFrameReport& report, const MarkerMap& map);

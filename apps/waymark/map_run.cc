@@ -18,13 +18,14 @@
 namespace waymark::cli {
 namespace {
 
-// The map's axes at its origin, 5 cm long, when the pose is known; each map marker's numbered
-// corners and its id, in green when used and red with "rejected" when not.
+// The map's axes at its origin, 5 cm long, when the pose is known, and under it each used
+// marker's axes (half a side long) and a cube on its face, as the marker target draws them, and
+// each of the map's points as a cyan cross with its name; each map marker's numbered corners
+// and its id, in green when used and red with "rejected" when not.
 void write_annotation(AnnotationFolder& folder, const Frame& frame, const MapFrameReport& report,
-                      const Camera& camera) {
+                      const MarkerMap& map, const Camera& camera) {
   constexpr double kAxisLengthM = 0.05;
   cv::Mat canvas = annotation_canvas(frame);
-  if (report.pose) draw_axes(canvas, camera, report.pose->camera_from_map, kAxisLengthM);
   const auto label_fits = [&](const std::vector<MapMarkerFit>& fits, const char* suffix,
                               const cv::Scalar& colour_bgr) {
     for (const MapMarkerFit& fit : fits) {
@@ -36,10 +37,37 @@ void write_annotation(AnnotationFolder& folder, const Frame& frame, const MapFra
     }
   };
   if (report.pose) {
+    const Rigid3& camera_from_map = report.pose->camera_from_map;
+    draw_axes(canvas, camera, camera_from_map, kAxisLengthM);
+    for (const MapMarkerFit& fit : report.pose->used) {
+      const Rigid3 camera_from_marker = camera_from_map * fit.marker->map_from_marker;
+      draw_cube(canvas, camera, camera_from_marker, fit.marker->side_m);
+      draw_axes(canvas, camera, camera_from_marker, 0.5 * fit.marker->side_m);
+    }
+    for (std::size_t i = 0; i < report.points_px.size(); ++i) {
+      const std::optional<Eigen::Vector2d>& px = report.points_px[i];
+      // Only inside the image: a point near the camera's plane projects arbitrarily far.
+      if (!px || px->x() < 0 || px->y() < 0 || px->x() > canvas.cols - 1 ||
+          px->y() > canvas.rows - 1) {
+        continue;
+      }
+      draw_cross(canvas, *px, cv::Scalar(255, 255, 0), 8, map.points()[i].name);
+    }
     label_fits(report.pose->used, "", cv::Scalar(0, 255, 0));
     label_fits(report.pose->rejected, " rejected", cv::Scalar(0, 0, 255));
   }
   folder.write(frame, canvas);
+}
+
+// The map's points in the image under the pose (nullopt behind the camera).
+std::vector<std::optional<Eigen::Vector2d>> project_points(const Camera& camera,
+                                                           const MarkerMap& map,
+                                                           const Rigid3& camera_from_map) {
+  std::vector<std::optional<Eigen::Vector2d>> points_px;
+  for (const MapPoint& point : map.points()) {
+    points_px.push_back(camera.project(camera_from_map * point.in_map_m));
+  }
+  return points_px;
 }
 
 void write_record(const MapFrameReport& report, const MarkerMap& map, bool full_precision,
@@ -92,8 +120,11 @@ void run_map_pose(FrameSource& source, const MarkerMap& map, const MapRunOptions
     const auto solve_start = std::chrono::steady_clock::now();
     report.pose = solve_map_pose(options.camera, map, report.markers, options.pose);
     report.solve_ms = ms_since(solve_start);
+    if (report.pose) {
+      report.points_px = project_points(options.camera, map, report.pose->camera_from_map);
+    }
     write_record(report, map, options.full_precision, json, csv);
-    if (annotations) write_annotation(*annotations, *frame, report, options.camera);
+    if (annotations) write_annotation(*annotations, *frame, report, map, options.camera);
   }
   if (unreadable > 0) throw UnreadableFrames(unreadable);
 }

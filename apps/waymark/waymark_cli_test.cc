@@ -18,6 +18,9 @@
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
+#include <waymark/core/camera.h>
+#include <waymark/core/rigid3.h>
+
 namespace {
 
 namespace fs = std::filesystem;
@@ -444,6 +447,23 @@ TEST_F(CliTest, PoseInAMarkerMapMatchesTheRenderedTruthAndRejectsTheMovedMarker)
   EXPECT_EQ(rejected["metadata"]["bay"], "7");
   EXPECT_GT(rejected["reprojection_rms_px"].get<double>(), 10.0);  // 20 mm at 0.42 m
   EXPECT_TRUE(fs::exists(dir_ / "ann" / "frame_0001.png"));
+  // The map's points, projected: where the scene's true camera_from_map puts them, through the
+  // camera's distortion (the pose is good to 0.3 mm at 0.42 m: about 0.4 px).
+  const waymark::Camera camera(560, 560, 319.5, 239.5, 640, 480, waymark::Distortion{-0.05, 0.01});
+  const waymark::Rigid3 camera_from_map =
+      waymark::Rigid3::from_rpy_deg({200, 12, 4}, Eigen::Vector3d(0.01, -0.005, 0.42));
+  for (const auto& line : lines) {
+    const auto& points = line["map"]["points"];
+    ASSERT_EQ(points.size(), 2u) << line;
+    EXPECT_EQ(points[0]["name"], "sheet centre");
+    EXPECT_EQ(points[1]["name"], "dock");
+    const Eigen::Vector3d in_map[] = {{0, 0, 0}, {0, -0.14, 0}};
+    for (int p = 0; p < 2; ++p) {
+      const Eigen::Vector2d truth_px = *camera.project(camera_from_map * in_map[p]);
+      EXPECT_NEAR(points[p]["position_px"][0].get<double>(), truth_px.x(), 0.5) << points[p];
+      EXPECT_NEAR(points[p]["position_px"][1].get<double>(), truth_px.y(), 0.5) << points[p];
+    }
+  }
 
   // CSV: one row per marker and frame, each with its status and metadata.
   const CliRun csv =

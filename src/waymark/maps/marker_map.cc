@@ -45,6 +45,19 @@ void MarkerMap::add(MapMarker marker) {
   markers_.push_back(std::move(marker));
 }
 
+void MarkerMap::add_point(MapPoint point) {
+  if (point.name.empty()) throw InvalidArgument("map point: it needs a name");
+  if (!point.in_map_m.allFinite()) {
+    throw InvalidArgument("map point '" + point.name + "': its coordinates must be finite");
+  }
+  const auto same_name = [&](const MapPoint& p) { return p.name == point.name; };
+  if (std::any_of(points_.begin(), points_.end(), same_name)) {
+    throw InvalidArgument("map point '" + point.name +
+                          "' is in the map twice; each name may appear once");
+  }
+  points_.push_back(std::move(point));
+}
+
 const MapMarker* MarkerMap::find(const MarkerFamily& family, int id) const {
   for (const MapMarker& marker : markers_) {
     if (marker.id == id && marker.family->name() == family.name()) return &marker;

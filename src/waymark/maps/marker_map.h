@@ -8,6 +8,8 @@
 #include <utility>
 #include <vector>
 
+#include <Eigen/Core>
+
 #include <waymark/core/rigid3.h>
 #include <waymark/markers/family.h>
 
@@ -24,6 +26,14 @@ struct MapMarker {
   std::vector<std::pair<std::string, std::string>> metadata;
 };
 
+// A named 3-D point fixed in the map frame that is no marker: a docking spot, a bay's centre, a
+// tool's tip. It comes back in the camera's image wherever the map's pose is known, so a robot
+// (or a person reading an annotated frame) sees where it lies.
+struct MapPoint {
+  std::string name;  // non-empty, unique in the map
+  Eigen::Vector3d in_map_m = Eigen::Vector3d::Zero();
+};
+
 class MarkerMap {
  public:
   // Throws InvalidArgument when the marker has no family, an id outside its family's range, a
@@ -31,7 +41,12 @@ class MarkerMap {
   // a marker already in the map: a detection must name one marker.
   void add(MapMarker marker);
 
+  // Throws InvalidArgument when the name is empty or already in the map, or a coordinate is not
+  // finite.
+  void add_point(MapPoint point);
+
   const std::vector<MapMarker>& markers() const { return markers_; }
+  const std::vector<MapPoint>& points() const { return points_; }
   // The marker (family, id), or nullptr when the map has none.
   const MapMarker* find(const MarkerFamily& family, int id) const;
   // The names of the families the map uses, each once, in the order of first use: what a
@@ -40,6 +55,7 @@ class MarkerMap {
 
  private:
   std::vector<MapMarker> markers_;
+  std::vector<MapPoint> points_;
 };
 
 }  // namespace waymark

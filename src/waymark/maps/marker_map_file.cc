@@ -104,8 +104,24 @@ MapMarker parse_marker(const YamlFields& f, const YAML::Node& node, const std::s
   return marker;
 }
 
+void parse_points(const YamlFields& f, const YAML::Node& list, MarkerMap& map) {
+  if (!list.IsSequence()) f.fail(list, "points", "expected a list of {name, in_map_m}");
+  for (std::size_t i = 0; i < list.size(); ++i) {
+    const std::string field = "points[" + std::to_string(i) + "]";
+    f.expect_map(list[i], field, {"name", "in_map_m"});
+    const YAML::Node name = f.require(list[i], field, "name");
+    MapPoint point{f.text(name, field + ".name"),
+                   f.vector3(f.require(list[i], field, "in_map_m"), field + ".in_map_m")};
+    try {
+      map.add_point(std::move(point));
+    } catch (const InvalidArgument& e) {  // an empty or repeated name
+      f.fail(name, field + ".name", e.what());
+    }
+  }
+}
+
 MarkerMap parse_root(const YamlFields& f, const YAML::Node& root) {
-  f.expect_map(root, "", {"markers"});
+  f.expect_map(root, "", {"markers", "points"});
   const YAML::Node list = f.require(root, "", "markers");
   if (!list.IsSequence() || list.size() == 0) {
     f.fail(list, "markers", "expected a list of at least one marker");
@@ -125,6 +141,7 @@ MarkerMap parse_root(const YamlFields& f, const YAML::Node& root) {
       f.fail(list[i], field, e.what());
     }
   }
+  if (const YAML::Node points = root["points"]) parse_points(f, points, map);
   return map;
 }
 

@@ -19,11 +19,16 @@
 //                                           normalised), so 4-digit values such as 0.7071 pass
 //       metadata:                  optional, a map of text values that come back with every
 //         station: dock A          sighting of the marker, e.g. {station: dock A, bay: "7"}
+//   points:                        optional, a list of named 3-D points in the map frame that are
+//     - name: dock                 no marker (a docking spot, a bay's centre); each comes back
+//       in_map_m: [0, 0, -0.3]     projected into the image with the map's pose (waymark pose's
+//                                  record and --annotate). Names are non-empty and unique.
 //
 // Errors are FormatError "FILE:LINE: FIELD: what is wrong", the line that of the offending value:
 // an unknown family (with the known ones), an id out of range, a repeated (family, id), a pose
 // list of the wrong length, a quaternion of non-unit length, a value that is not a finite number,
-// a side that is not positive, a missing or unknown field, a metadata value that is not text.
+// a side that is not positive, a missing or unknown field, a metadata value that is not text, a
+// point without a name or of a name already used.
 
 #include <filesystem>
 #include <string>

@@ -43,6 +43,11 @@ TEST(MarkerMapFile, ExampleMapLoadsWithPosesAndMetadata) {
   EXPECT_EQ(five->metadata, metadata);
   EXPECT_EQ(map.find(marker_family("apriltag_36h11"), 6), nullptr);
   EXPECT_EQ(map.find(marker_family("aruco_6x6_250"), 5), nullptr);
+  ASSERT_EQ(map.points().size(), 2u);
+  EXPECT_EQ(map.points()[0].name, "sheet centre");
+  EXPECT_EQ(map.points()[0].in_map_m, Eigen::Vector3d::Zero());
+  EXPECT_EQ(map.points()[1].name, "dock");
+  EXPECT_EQ(map.points()[1].in_map_m, Eigen::Vector3d(0, -0.14, 0));
 }
 
 TEST(MarkerMapFile, BorderSideGivesThePrintedSide) {
@@ -94,6 +99,17 @@ TEST(MarkerMapFile, EachBadCaseNamesItsLine) {
       {"markers: []\n", "map.yaml:1: markers: expected a list of at least one marker"},
       {"marker:\n" + kGoodMarker, "map.yaml:1: marker: unknown field"},
       {"markers:\n  - family: [\n", "map.yaml:3: not a valid map file"},
+      {head + "points:\n  - {name: dock, in_map_m: [0, 0, 0]}\n  - {name: dock, in_map_m: [1, 0, "
+              "0]}\n",
+       "map.yaml:9: points[1].name: map point 'dock' is in the map twice"},
+      {head + "points:\n  - {name: '', in_map_m: [0, 0, 0]}\n",
+       "map.yaml:8: points[0].name: map point: it needs a name"},
+      {head + "points:\n  - {name: dock, in_map_m: [0, 0]}\n",
+       "map.yaml:8: points[0].in_map_m: expected a list [x, y, z]"},
+      {head + "points:\n  - {name: dock}\n", "map.yaml:8: points[0].in_map_m: missing"},
+      {head + "points:\n  - {name: dock, in_map_m: [0, 0, 0], yaw_deg: 3}\n",
+       "map.yaml:8: points[0].yaw_deg: unknown field"},
+      {head + "points: {dock: [0, 0, 0]}\n", "map.yaml:7: points: expected a list"},
   };
   for (const Case& c : cases) {
     const std::string message = load_error(c.yaml);
