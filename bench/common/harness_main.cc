@@ -25,6 +25,10 @@ int harness_main(int argc, char** argv, const HarnessDescription& description,
   app.add_option("--repeats", args.repeats, "timed calls per frame (median kept)")
       ->capture_default_str()
       ->check(CLI::Range(1, 100));
+  if (!description.sections.empty()) {
+    app.add_option("--section", args.section, "run only this section (the JSON holds only it)")
+        ->check(CLI::IsMember(description.sections));
+  }
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

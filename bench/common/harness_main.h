@@ -1,11 +1,13 @@
 #pragma once
 // What every benchmark harness's main() shares: the command line (--quick, --smoke, --seed,
-// --json, --save-frames, --repeats), the exit codes of every waymark tool (0, 2 for usage, 1 for
-// failures with "error: ..."), the machine's load in the report, and the atomic JSON write.
+// --json, --save-frames, --repeats, --section), the exit codes of every waymark tool (0, 2 for
+// usage, 1 for failures with "error: ..."), the machine's load in the report, and the atomic JSON
+// write.
 
 #include <cstdint>
 #include <functional>
 #include <string>
+#include <vector>
 
 #include <nlohmann/json.hpp>
 
@@ -18,6 +20,7 @@ struct HarnessArgs {
   std::string json_path;
   std::string frames_dir;  // empty: frames are not saved
   int repeats = 3;         // timed calls per frame, the median kept
+  std::string section;     // empty: every section; else only the one of this name
 };
 
 struct HarnessDescription {
@@ -25,6 +28,8 @@ struct HarnessDescription {
   std::string default_json_path;  // e.g. "bench_markers.json"
   std::string quick_help;         // what --quick runs
   int default_repeats = 3;
+  // The harness's section names, for --section; empty: the harness has no --section.
+  std::vector<std::string> sections = {};
 };
 
 // Parses the command line and calls `run`; returns main()'s exit code. Exceptions from `run`

@@ -4,10 +4,11 @@ add_executable(waymark_bench_pose
   pose_error.cc
   accuracy.cc
   agv.cc
+  sheet_pose.cc
   ambiguity.cc
   speed.cc)
 target_link_libraries(waymark_bench_pose PRIVATE
-  waymark_pose waymark_detect waymark_sim waymark_markers AprilTag::AprilTag
+  waymark_maps waymark_pose waymark_detect waymark_sim waymark_markers AprilTag::AprilTag
   opencv_core opencv_calib3d waymark_bench_marker_methods waymark_bench_common
   nlohmann_json::nlohmann_json)
 waymark_set_compile_options(waymark_bench_pose)

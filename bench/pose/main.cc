@@ -40,10 +40,13 @@ int run(Mode mode, const HarnessArgs& args) {
   json["mode"] = mode_name(mode);
   json["repeats"] = args.repeats;
   json["load_average_start"] = load_at_start;
-  json["cells"] = run_accuracy(mode, args.seed, std::cout);
-  json["agv"] = run_agv(mode, args.seed, std::cout);
-  json["ambiguity"] = run_ambiguity(mode, args.seed, std::cout);
-  json["speed"] = run_speed(mode, args.seed, args.repeats, std::cout);
+  const auto wanted = [&](const char* section) {
+    return args.section.empty() || args.section == section;
+  };
+  if (wanted("accuracy")) json["cells"] = run_accuracy(mode, args.seed, std::cout);
+  if (wanted("agv")) json["agv"] = run_agv(mode, args.seed, std::cout);
+  if (wanted("ambiguity")) json["ambiguity"] = run_ambiguity(mode, args.seed, std::cout);
+  if (wanted("speed")) json["speed"] = run_speed(mode, args.seed, args.repeats, std::cout);
   const double load_at_end = load_average();
   json["load_average_end"] = load_at_end;
   std::cout << "load average at end: " << load_at_end << "\n";
@@ -59,7 +62,10 @@ int main(int argc, char** argv) {
   const waymark::bench::HarnessDescription description{
       "waymark marker pose benchmark: accuracy against AprilTag 3 and OpenCV, the AGV set-up, "
       "ambiguity and solve/detect time",
-      "bench_pose.json", "640x480 only and fewer frames, for iterating", 5};
+      "bench_pose.json",
+      "640x480 only and fewer frames, for iterating",
+      5,
+      {"accuracy", "agv", "ambiguity", "speed"}};
   return waymark::bench::harness_main(argc, argv, description, [](const auto& args) {
     const waymark::bench::Mode mode = args.smoke   ? waymark::bench::Mode::kSmoke
                                       : args.quick ? waymark::bench::Mode::kQuick
