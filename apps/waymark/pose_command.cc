@@ -132,8 +132,9 @@ void add_pose_command(CLI::App& app) {
           ->capture_default_str();
   cmd->add_option("--annotate", args->annotate_dir,
                   "write each frame with corners and the pose drawn into this folder (a board's "
-                  "axes and centre; each marker's axes and a cube on its face), named after its "
-                  "source: left01.jpg -> left01.png, a video's frame 17 -> <video>_0017.png");
+                  "axes and centre; each marker's axes and a cube on its face; a map's points "
+                  "with their names), named after its source: left01.jpg -> left01.png, a video's "
+                  "frame 17 -> <video>_0017.png");
   cmd->callback([args, corner_sigma] {
     if (std::string_view(args->target).starts_with(kMarkerPrefix)) {
       run_marker_poses(*args);

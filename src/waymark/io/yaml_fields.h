@@ -2,8 +2,8 @@
 // Strict reading of hand-written YAML: every map is checked for unknown keys, every required
 // field must be there, every value must have the expected type, and each failure is a
 // FormatError of the form "FILE:LINE: FIELD: what is wrong; what to do". Every YAML file
-// waymark defines is read with it: scene files (sim/scene_file.h) and marker maps
-// (maps/marker_map_file.h).
+// waymark defines is read with it: scene files (sim/scene_file.h), board files
+// (sim/board_file.h) and marker maps (maps/marker_map_file.h).
 
 #include <initializer_list>
 #include <string>
