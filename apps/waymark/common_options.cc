@@ -4,8 +4,10 @@
 
 #include <iostream>
 
+#include <waymark/boards/target_spec.h>
 #include <waymark/io/frame_source.h>
 #include <waymark/io/result_writer.h>
+#include <waymark/sim/board_file.h>
 
 namespace waymark::cli {
 
@@ -24,6 +26,15 @@ void add_calibration_target_option(CLI::App& cmd, std::string& target) {
                  "squares; views may show part of the board), e.g. "
                  "charuco:5x7:40mm:30mm:aruco_6x6_250")
       ->required();
+}
+
+BoardSpec load_board_target(const std::string& target) {
+  if (!is_yaml_target(target)) return parse_board_spec(target);
+  try {
+    return load_board_file(target);
+  } catch (const FormatError& e) {
+    throw InvalidArgument(e.what());
+  }
 }
 
 void add_camera_option(CLI::App& cmd, std::string& camera_file) {
