@@ -151,6 +151,17 @@ void MarkerDetectorOptions::validate() const {
   }
 }
 
+namespace {
+
+// Where the corners a quad is read from come from.
+enum class CornerSource {
+  kSegmentation,  // unrefined: cells too small for the edge refinement (kTinyBorderCellPx)
+  kFirstPass,     // the edge refinement's first pass; its second pass only if the fit fails
+  kRefined,       // both passes of the edge refinement
+};
+
+}  // namespace
+
 struct MarkerDetector::Impl {
   MarkerDetectorOptions options;
   std::vector<internal::FamilyDecoder> decoders;  // in the options' order
@@ -197,43 +208,37 @@ struct MarkerDetector::Impl {
     search.min_side_px = std::max(4.0, options.min_side_px * smallest_border_ratio);
   }
 
+  // The best reading of a quad over the layouts of its polarity.
   std::optional<Found> read_quad(const cv::Mat& gray, const internal::QuadCandidate& quad,
                                  double noise_grey) const;
+  // The best reading of `layout` at `corners`; `finished` caches the edge refinement's second
+  // pass (nullopt inside when it failed) for corners of the first pass.
+  std::optional<Found> read_at(const cv::Mat& gray, const internal::QuadCandidate& quad,
+                               const Layout& layout, const Quad& corners, CornerSource source,
+                               double max_shift_px, double noise_grey,
+                               std::optional<std::optional<Quad>>& finished) const;
+  // Whether the pattern fit places the grid of a quad with these corners (kPatternFitMaxSidePx).
+  bool pattern_fit_applies(const Layout& layout, const Quad& corners) const;
 };
 
 std::optional<Found> MarkerDetector::Impl::read_quad(const cv::Mat& gray,
                                                      const internal::QuadCandidate& quad,
                                                      double noise_grey) const {
-  internal::DecodeLimits limits{options.max_border_error_fraction, 0.5 * options.min_contrast_grey,
-                                options.max_bit_errors < 0 ? kMaxRandomMatchFraction : 1.0};
   std::optional<Found> best;
   for (const Layout& layout : layouts) {
     if (layout.dark_inside != quad.dark_inside) continue;
-    const double o = layout.border_offset;
-    const double e = layout.border_offset + layout.border_side;
-    auto grid_to_image_of = [&](const Quad& corners) {
-      return Homography::from_points({Eigen::Vector2d(o, o), Eigen::Vector2d(e, o),
-                                      Eigen::Vector2d(e, e), Eigen::Vector2d(o, e)},
-                                     corners);
-    };
-    auto pattern_fit_applies = [&](const Quad& corners) {
-      return options.refine_corners && options.refine_from_pattern &&
-             mean_side(corners) * layout.cells / layout.border_side < kPatternFitMaxSidePx;
-    };
     // The segmentation places sides to about a searched pixel.
     const double max_shift_px = 1.5 * options.decimation;
     Quad corners = quad.corners_px;
-    // Whether the corners are still the segmentation's (see kTinyBorderCellPx).
-    bool unrefined = false;
-    // Whether the corners are the edge refinement's first pass only: its second pass is left until
-    // the pattern fit has failed, as a fit that succeeds replaces the corners anyway.
-    bool located_only = false;
+    CornerSource source = CornerSource::kRefined;
     if (options.refine_corners) {
       std::optional<Quad> refined =
           internal::locate_quad(gray, corners, quad.dark_inside, layout.border_side, max_shift_px);
-      located_only = refined && pattern_fit_applies(*refined) &&
-                     mean_side(*refined) / layout.border_side >= kLocatedReadMinCellPx;
-      if (refined && !located_only) {
+      if (refined && internal::within_shift(*refined, corners, max_shift_px) &&
+          pattern_fit_applies(layout, *refined) &&
+          mean_side(*refined) / layout.border_side >= kLocatedReadMinCellPx) {
+        source = CornerSource::kFirstPass;
+      } else if (refined) {
         refined = internal::finish_quad(gray, *refined, quad.corners_px, quad.dark_inside,
                                         layout.border_side, max_shift_px);
       }
@@ -241,77 +246,115 @@ std::optional<Found> MarkerDetector::Impl::read_quad(const cv::Mat& gray,
         corners = *refined;
       } else if (options.refine_from_pattern &&
                  mean_side(corners) / layout.border_side < kTinyBorderCellPx) {
-        unrefined = true;
+        source = CornerSource::kSegmentation;
       } else {
         continue;
       }
     }
-    // The second pass's corners once computed (nullopt inside when it failed).
     std::optional<std::optional<Quad>> finished;
-    const std::optional<Homography> grid_to_image = grid_to_image_of(corners);
-    if (!grid_to_image) continue;
-    const std::optional<internal::CellGreys> greys =
-        internal::sample_cells(gray, *grid_to_image, layout.cells, layout.quiet_ring);
-    if (!greys) continue;
-    // A reading through blur is kept only once the pattern fit confirms it (below). Tiny cells
-    // are left to the segmentation's path (kTinyBorderCellPx), whose readings the fit must place.
-    const double cell_px = mean_side(corners) / layout.border_side;
-    limits.read_through_blur = options.refine_corners && options.refine_from_pattern &&
-                               cell_px >= kTinyBorderCellPx && cell_px < kBlurReadMaxCellPx;
-    for (std::size_t index : layout.decoders) {
-      const std::optional<internal::DecodedCells> decoded = decoders[index].decode(*greys, limits);
-      if (!decoded || (quad.gap_bridged && decoded->match.hamming > 0)) continue;
-      const MarkerFamily& family = decoders[index].family();
-      const std::uint64_t sampled_code =
-          family.rotate(family.code(decoded->match.id), decoded->match.rotation);
-      if (!internal::cell_edges_agree(gray, *grid_to_image, family, sampled_code, *greys,
-                                      decoded->levels)) {
-        continue;
+    std::optional<Found> found =
+        read_at(gray, quad, layout, corners, source, max_shift_px, noise_grey, finished);
+    // Beside a margin of paper narrower than a cell the first pass can leave a side up to a pixel
+    // off, which the second pass recentres (edge_refinement.cc): tags on the faces of boxes
+    // (bench/markers cubes, 1280x720: 2 of 47 lost when read from the first pass alone).
+    if (!found && source == CornerSource::kFirstPass) {
+      if (!finished) {
+        finished = internal::finish_quad(gray, corners, quad.corners_px, quad.dark_inside,
+                                         layout.border_side, max_shift_px);
       }
-      Homography fitted = *grid_to_image;
-      bool pattern_fitted = false;
-      bool pattern_confirmed = false;
-      if (pattern_fit_applies(corners)) {
-        const std::optional<internal::PatternFit> fit = internal::refine_pattern(
-            gray, *grid_to_image, family, sampled_code, kPatternFitMaxShiftCells, noise_grey,
-            decoded->blur_sigma_cells * cell_px,
-            decoded->through_blur ? kBlurReadConfirmingRmsFraction : 0.0);
-        pattern_confirmed = fit.has_value();
-        if (fit && fit->explains_to_noise) {
-          fitted = fit->grid_to_image;
-          pattern_fitted = true;
-        }
+      if (*finished) {
+        found = read_at(gray, quad, layout, **finished, CornerSource::kRefined, max_shift_px,
+                        noise_grey, finished);
       }
-      if ((unrefined && !pattern_fitted) || (decoded->through_blur && !pattern_confirmed)) {
-        continue;
-      }
-      if (located_only && !pattern_fitted) {
-        if (!finished) {
-          finished = internal::finish_quad(gray, corners, quad.corners_px, quad.dark_inside,
-                                           layout.border_side, max_shift_px);
-        }
-        const std::optional<Homography> finished_grid =
-            *finished ? grid_to_image_of(**finished) : std::nullopt;
-        if (!finished_grid) continue;
-        fitted = *finished_grid;
-      }
-      const Quad printed = fitted.map_square(layout.cells);
-      // The search finds quads down to the smallest border square of any configured family, so a
-      // pattern inside a larger marker can read as a smaller family's marker below the size
-      // asked for (a 4x4 ArUco code in apriltag_52h13's data at under a pixel per cell).
-      if (mean_side(printed) < options.min_side_px) continue;
-      Found found;
-      found.family_index = index;
-      found.grid_to_image = fitted;
-      found.detection.family = &decoders[index].family();
-      found.detection.id = decoded->match.id;
-      found.detection.corners_px = marker_corners_from_quad(printed, decoded->match.rotation);
-      found.detection.hamming = decoded->match.hamming;
-      found.detection.margin = decoded->margin;
-      found.centre_px = 0.25 * (printed[0] + printed[1] + printed[2] + printed[3]);
-      found.side_px = mean_side(printed);
-      if (!best || better(found, *best)) best = found;
     }
+    if (found && (!best || better(*found, *best))) best = found;
+  }
+  return best;
+}
+
+bool MarkerDetector::Impl::pattern_fit_applies(const Layout& layout, const Quad& corners) const {
+  return options.refine_corners && options.refine_from_pattern &&
+         mean_side(corners) * layout.cells / layout.border_side < kPatternFitMaxSidePx;
+}
+
+std::optional<Found> MarkerDetector::Impl::read_at(
+    const cv::Mat& gray, const internal::QuadCandidate& quad, const Layout& layout,
+    const Quad& corners, CornerSource source, double max_shift_px, double noise_grey,
+    std::optional<std::optional<Quad>>& finished) const {
+  const double o = layout.border_offset;
+  const double e = layout.border_offset + layout.border_side;
+  auto grid_to_image_of = [&](const Quad& quad_corners) {
+    return Homography::from_points({Eigen::Vector2d(o, o), Eigen::Vector2d(e, o),
+                                    Eigen::Vector2d(e, e), Eigen::Vector2d(o, e)},
+                                   quad_corners);
+  };
+  const std::optional<Homography> grid_to_image = grid_to_image_of(corners);
+  if (!grid_to_image) return std::nullopt;
+  const std::optional<internal::CellGreys> greys =
+      internal::sample_cells(gray, *grid_to_image, layout.cells, layout.quiet_ring);
+  if (!greys) return std::nullopt;
+  internal::DecodeLimits limits{options.max_border_error_fraction, 0.5 * options.min_contrast_grey,
+                                options.max_bit_errors < 0 ? kMaxRandomMatchFraction : 1.0};
+  // A reading through blur is kept only once the pattern fit confirms it (below). Tiny cells
+  // are left to the segmentation's path (kTinyBorderCellPx), whose readings the fit must place.
+  const double cell_px = mean_side(corners) / layout.border_side;
+  limits.read_through_blur = options.refine_corners && options.refine_from_pattern &&
+                             cell_px >= kTinyBorderCellPx && cell_px < kBlurReadMaxCellPx;
+  std::optional<Found> best;
+  for (std::size_t index : layout.decoders) {
+    const std::optional<internal::DecodedCells> decoded = decoders[index].decode(*greys, limits);
+    if (!decoded || (quad.gap_bridged && decoded->match.hamming > 0)) continue;
+    const MarkerFamily& family = decoders[index].family();
+    const std::uint64_t sampled_code =
+        family.rotate(family.code(decoded->match.id), decoded->match.rotation);
+    if (!internal::cell_edges_agree(gray, *grid_to_image, family, sampled_code, *greys,
+                                    decoded->levels)) {
+      continue;
+    }
+    Homography fitted = *grid_to_image;
+    bool pattern_fitted = false;
+    bool pattern_confirmed = false;
+    if (pattern_fit_applies(layout, corners)) {
+      const std::optional<internal::PatternFit> fit = internal::refine_pattern(
+          gray, *grid_to_image, family, sampled_code, kPatternFitMaxShiftCells, noise_grey,
+          decoded->blur_sigma_cells * cell_px,
+          decoded->through_blur ? kBlurReadConfirmingRmsFraction : 0.0);
+      pattern_confirmed = fit.has_value();
+      if (fit && fit->explains_to_noise) {
+        fitted = fit->grid_to_image;
+        pattern_fitted = true;
+      }
+    }
+    if ((source == CornerSource::kSegmentation && !pattern_fitted) ||
+        (decoded->through_blur && !pattern_confirmed)) {
+      continue;
+    }
+    if (source == CornerSource::kFirstPass && !pattern_fitted) {
+      if (!finished) {
+        finished = internal::finish_quad(gray, corners, quad.corners_px, quad.dark_inside,
+                                         layout.border_side, max_shift_px);
+      }
+      const std::optional<Homography> finished_grid =
+          *finished ? grid_to_image_of(**finished) : std::nullopt;
+      if (!finished_grid) continue;
+      fitted = *finished_grid;
+    }
+    const Quad printed = fitted.map_square(layout.cells);
+    // The search finds quads down to the smallest border square of any configured family, so a
+    // pattern inside a larger marker can read as a smaller family's marker below the size
+    // asked for (a 4x4 ArUco code in apriltag_52h13's data at under a pixel per cell).
+    if (mean_side(printed) < options.min_side_px) continue;
+    Found found;
+    found.family_index = index;
+    found.grid_to_image = fitted;
+    found.detection.family = &decoders[index].family();
+    found.detection.id = decoded->match.id;
+    found.detection.corners_px = marker_corners_from_quad(printed, decoded->match.rotation);
+    found.detection.hamming = decoded->match.hamming;
+    found.detection.margin = decoded->margin;
+    found.centre_px = 0.25 * (printed[0] + printed[1] + printed[2] + printed[3]);
+    found.side_px = mean_side(printed);
+    if (!best || better(found, *best)) best = found;
   }
   return best;
 }

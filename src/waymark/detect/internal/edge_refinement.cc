@@ -520,31 +520,23 @@ std::optional<Quad> refine_once(const cv::Mat& gray, const Quad& quad, bool dark
 
 }  // namespace
 
-namespace {
-
-// Whether `refined` is within max_shift_px of `quad` at every corner and still clockwise.
-bool near_and_clockwise(const Quad& refined, const Quad& quad, double max_shift_px) {
+bool within_shift(const Quad& refined, const Quad& quad, double max_shift_px) {
   for (std::size_t k = 0; k < 4; ++k) {
     if ((refined[k] - quad[k]).norm() > max_shift_px) return false;
   }
   return signed_area2(refined) > 0;
 }
 
-}  // namespace
-
 std::optional<Quad> locate_quad(const cv::Mat& gray, const Quad& quad, bool dark_inside,
                                 int border_cells, double max_shift_px) {
-  const std::optional<Quad> located =
-      refine_once(gray, quad, dark_inside, border_cells, max_shift_px);
-  if (!located || !near_and_clockwise(*located, quad, max_shift_px)) return std::nullopt;
-  return located;
+  return refine_once(gray, quad, dark_inside, border_cells, max_shift_px);
 }
 
 std::optional<Quad> finish_quad(const cv::Mat& gray, const Quad& located, const Quad& quad,
                                 bool dark_inside, int border_cells, double max_shift_px) {
   const std::optional<Quad> refined =
       refine_once(gray, located, dark_inside, border_cells, kFinalPassOffsetPx);
-  if (!refined || !near_and_clockwise(*refined, quad, max_shift_px)) return std::nullopt;
+  if (!refined || !within_shift(*refined, quad, max_shift_px)) return std::nullopt;
   return refined;
 }
 

@@ -35,12 +35,16 @@ std::optional<Quad> refine_quad(const cv::Mat& gray, const Quad& quad, bool dark
                                 int border_cells, double max_shift_px);
 
 // refine_quad()'s two passes apart, for a caller that replaces the second pass's result anyway
-// when a later fit succeeds (the marker detector's pattern fit): locate_quad() is the first pass
-// (nullopt as refine_quad() for it), finish_quad() the second about its result `located`, checked
-// against the input `quad` as refine_quad() checks. refine_quad() is the one after the other.
+// when a later fit succeeds (the marker detector's pattern fit). locate_quad() is the first pass
+// alone, unchecked: a corner it moves by more than max_shift_px may still come back with the
+// second pass. finish_quad() is the second pass about its result `located`, checked against the
+// input `quad` as refine_quad() checks (within_shift). refine_quad() is the one after the other.
 std::optional<Quad> locate_quad(const cv::Mat& gray, const Quad& quad, bool dark_inside,
                                 int border_cells, double max_shift_px);
 std::optional<Quad> finish_quad(const cv::Mat& gray, const Quad& located, const Quad& quad,
                                 bool dark_inside, int border_cells, double max_shift_px);
+// Whether every corner of `refined` lies within max_shift_px of `quad`'s and `refined` is still
+// clockwise: refine_quad()'s check of its result.
+bool within_shift(const Quad& refined, const Quad& quad, double max_shift_px);
 
 }  // namespace waymark::internal

@@ -76,6 +76,7 @@ constexpr double kModelRelativeRms = 0.02;
 struct Acceptance {
   double noise_grey = 0;
   double confirming_fraction = 0;
+  bool may_give_up = true;  // see kGiveUpFromSidePx
   double explaining_rms(double contrast) const {
     return std::min(kMaxRelativeRms * contrast,
                     kMaxNoiseRms * noise_grey + kModelRelativeRms * contrast);
@@ -84,12 +85,16 @@ struct Acceptance {
     return std::max(explaining_rms(contrast), confirming_fraction * contrast);
   }
 };
-// A fit whose residual is still above that after its first step does not get under it in the
-// steps left, and is given up there: on bench/markers at 640x480 every fit kept was under 0.75 of
-// its limit after one step, every fit refused still above 1.17 (ViSP's renders and photo, soft
-// ChArUco prints: a model mismatch of about 3 % of the contrast on noise-free pixels).
+// A fit whose residual is still more than kGiveUpLimitFactor times that after its first step does
+// not get under it in the steps left, and is given up there: on bench/markers at 640x480 every
+// fit kept was under 0.75 of its limit after one step, every fit refused still above 1.17
+// (ViSP's renders and photo, soft ChArUco prints: a model mismatch of about 3 % of the contrast
+// on noise-free pixels). Markers smaller than kGiveUpFromSidePx are fitted to the end: their fit
+// is cheap, and the smallest are reported only once fitted (the detector's tiny cells), where a
+// slow fit is worth its steps (bench/markers side_10_14: one marker of 80 lost when given up).
 constexpr int kStepsToReachLimit = 1;
 constexpr double kGiveUpLimitFactor = 1.3;
+constexpr double kGiveUpFromSidePx = 20;
 
 // Fewer pixels than this cannot pin the 11 parameters and the planes down.
 constexpr std::size_t kMinPixels = 40;
@@ -675,7 +680,7 @@ std::optional<Pass> minimise(Fit& fit, int cells, const Eigen::Matrix3d& start_i
       damping = std::max(1e-7, 0.3 * damping);
       improved = true;
       ++steps;
-      if (steps >= kStepsToReachLimit &&
+      if (acceptance.may_give_up && steps >= kStepsToReachLimit &&
           std::sqrt(current.squared_sum / fit.size()) >
               kGiveUpLimitFactor * acceptance.max_rms(std::abs(current.light(3)))) {
         return std::nullopt;
@@ -714,7 +719,8 @@ std::optional<PatternFit> refine_pattern(const cv::Mat& gray, const Homography& 
   }
   start_sigma_px = std::clamp(start_sigma_px, kMinSigmaPx, kMaxSigmaPx);
   Fit fit(pattern, cells, std::move(pixels));
-  const Acceptance acceptance{noise_grey, confirming_rms_fraction};
+  const Acceptance acceptance{noise_grey, confirming_rms_fraction,
+                              square.side_px >= kGiveUpFromSidePx};
   double rms_before = 0;
   const std::optional<Pass> fitted =
       minimise(fit, cells, start_image_to_grid, start_sigma_px, acceptance, rms_before);
