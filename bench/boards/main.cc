@@ -3,7 +3,6 @@
 // in-process. See bench/README.md ("ChArUco boards").
 
 #include <iostream>
-#include <thread>
 
 #include <nlohmann/json.hpp>
 #include <opencv2/core.hpp>
@@ -46,21 +45,14 @@ int run(Mode mode, const HarnessArgs& args) {
   cv::setNumThreads(0);
   std::cout << "# waymark ChArUco benchmark\n\nmode " << mode_name(mode) << ", seed " << args.seed
             << ", single-threaded\n\n";
-  const double load_at_start = load_average();
-  std::cout << "load average at start: " << load_at_start << " ("
-            << std::thread::hardware_concurrency() << " cores)\n\n";
+  const double load_at_begin = load_at_start(std::cout);
   nlohmann::json json;
   json["seed"] = args.seed;
   json["mode"] = mode_name(mode);
   json["repeats"] = args.repeats;
-  json["load_average_start"] = load_at_start;
   json["cells"] = run_corners(mode, args.seed, args.repeats, std::cout);
   json["calibration"] = run_calibration(mode, args.seed, std::cout);
-  const double load_at_end = load_average();
-  json["load_average_end"] = load_at_end;
-  std::cout << "load average at end: " << load_at_end << "\n";
-  write_json_report(args.json_path, json);
-  std::cout << "JSON written to " << args.json_path << "\n";
+  finish_report(json, load_at_begin, args.json_path, std::cout);
   return 0;
 }
 

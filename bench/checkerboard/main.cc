@@ -7,7 +7,6 @@
 #include <filesystem>
 #include <iostream>
 #include <string>
-#include <thread>
 #include <vector>
 
 #include <nlohmann/json.hpp>
@@ -79,9 +78,7 @@ int run(const Mode& mode, std::uint64_t seed, const RunOptions& run_options,
             << run_options.tolerance_px
             << " px, single-threaded (cv::setNumThreads(0): every OpenCV call, also inside "
                "mrgingham, runs on the calling thread)\n\n";
-  const double load_at_start = load_average();
-  std::cout << "load average at start: " << load_at_start << " ("
-            << std::thread::hardware_concurrency() << " cores)\n\n";
+  const double load_at_begin = load_at_start(std::cout);
   for (const Method& m : methods) std::cout << "- " << m.name << ": " << m.settings << "\n";
   std::cout << "\n";
 
@@ -123,12 +120,7 @@ int run(const Mode& mode, std::uint64_t seed, const RunOptions& run_options,
       for (nlohmann::json& j : cells_to_json(cells, "waymark")) json["cells"].push_back(j);
     }
   }
-  const double load_at_end = load_average();
-  json["load_average_start"] = load_at_start;
-  json["load_average_end"] = load_at_end;
-  std::cout << "load average at end: " << load_at_end << "\n";
-  write_json_report(json_path, json);
-  std::cout << "JSON written to " << json_path << "\n";
+  finish_report(json, load_at_begin, json_path, std::cout);
   return 0;
 }
 

@@ -3,6 +3,7 @@
 #include <exception>
 #include <fstream>
 #include <iostream>
+#include <thread>
 
 #include <CLI/CLI.hpp>
 
@@ -52,6 +53,23 @@ double load_average() {
 
 void write_json_report(const std::string& path, const nlohmann::json& json) {
   write_file_atomically(path, json.dump(1) + "\n");
+}
+
+double load_at_start(std::ostream& out) {
+  const double load = load_average();
+  out << "load average at start: " << load << " (" << std::thread::hardware_concurrency()
+      << " cores)\n\n";
+  return load;
+}
+
+void finish_report(nlohmann::json& json, double load_at_start, const std::string& path,
+                   std::ostream& out) {
+  const double load_at_end = load_average();
+  json["load_average_start"] = load_at_start;
+  json["load_average_end"] = load_at_end;
+  out << "load average at end: " << load_at_end << "\n";
+  write_json_report(path, json);
+  out << "JSON written to " << path << "\n";
 }
 
 }  // namespace waymark::bench

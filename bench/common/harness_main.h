@@ -6,6 +6,7 @@
 
 #include <cstdint>
 #include <functional>
+#include <ostream>
 #include <string>
 #include <vector>
 
@@ -43,5 +44,12 @@ double load_average();
 
 // Atomically, so a failed run never leaves half a report over the last good one.
 void write_json_report(const std::string& path, const nlohmann::json& json);
+
+// A report's first and last words on the machine: load_at_start() prints the load average and the
+// cores and returns the load; finish_report() records both loads in `json`, prints the load at the
+// end and writes the report to `path` (write_json_report), saying where.
+double load_at_start(std::ostream& out);
+void finish_report(nlohmann::json& json, double load_at_start, const std::string& path,
+                   std::ostream& out);
 
 }  // namespace waymark::bench

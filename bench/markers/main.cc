@@ -6,7 +6,6 @@
 #include <filesystem>
 #include <iostream>
 #include <string>
-#include <thread>
 #include <vector>
 
 #include <nlohmann/json.hpp>
@@ -54,9 +53,7 @@ int run(Mode mode, std::uint64_t seed, const RunOptions& run_options, const std:
             << " timed calls per frame (median kept), correct = right family and id and every "
                "corner within "
             << run_options.tolerance_px << " px, single-threaded\n\n";
-  const double load_at_start = load_average();
-  std::cout << "load average at start: " << load_at_start << " ("
-            << std::thread::hardware_concurrency() << " cores)\n\n";
+  const double load_at_begin = load_at_start(std::cout);
   for (const Method& m : methods) std::cout << "- " << m.name << ": " << m.settings << "\n";
   std::cout << "\n";
 
@@ -79,12 +76,7 @@ int run(Mode mode, std::uint64_t seed, const RunOptions& run_options, const std:
     std::cout << std::flush;
     for (nlohmann::json& j : cells_to_json(cells, "waymark")) json["cells"].push_back(j);
   }
-  const double load_at_end = load_average();
-  json["load_average_start"] = load_at_start;
-  json["load_average_end"] = load_at_end;
-  std::cout << "load average at end: " << load_at_end << "\n";
-  write_json_report(json_path, json);
-  std::cout << "JSON written to " << json_path << "\n";
+  finish_report(json, load_at_begin, json_path, std::cout);
   return 0;
 }
 

@@ -3,7 +3,6 @@
 // detecting, on seeded frames rendered in-process. See bench/README.md ("Marker poses").
 
 #include <iostream>
-#include <thread>
 
 #include <nlohmann/json.hpp>
 #include <opencv2/core.hpp>
@@ -32,14 +31,11 @@ int run(Mode mode, const HarnessArgs& args) {
   cv::setNumThreads(0);
   std::cout << "# waymark marker pose benchmark\n\nmode " << mode_name(mode) << ", seed "
             << args.seed << ", single-threaded\n\n";
-  const double load_at_start = load_average();
-  std::cout << "load average at start: " << load_at_start << " ("
-            << std::thread::hardware_concurrency() << " cores)\n\n";
+  const double load_at_begin = load_at_start(std::cout);
   nlohmann::json json;
   json["seed"] = args.seed;
   json["mode"] = mode_name(mode);
   json["repeats"] = args.repeats;
-  json["load_average_start"] = load_at_start;
   const auto wanted = [&](const char* section) {
     return args.section.empty() || args.section == section;
   };
@@ -47,11 +43,7 @@ int run(Mode mode, const HarnessArgs& args) {
   if (wanted("agv")) json["agv"] = run_agv(mode, args.seed, std::cout);
   if (wanted("ambiguity")) json["ambiguity"] = run_ambiguity(mode, args.seed, std::cout);
   if (wanted("speed")) json["speed"] = run_speed(mode, args.seed, args.repeats, std::cout);
-  const double load_at_end = load_average();
-  json["load_average_end"] = load_at_end;
-  std::cout << "load average at end: " << load_at_end << "\n";
-  write_json_report(args.json_path, json);
-  std::cout << "JSON written to " << args.json_path << "\n";
+  finish_report(json, load_at_begin, args.json_path, std::cout);
   return 0;
 }
 
