@@ -12,18 +12,6 @@
 
 namespace waymark::bench {
 
-std::string mode_name(Mode mode) {
-  switch (mode) {
-    case Mode::kSmoke:
-      return "smoke";
-    case Mode::kQuick:
-      return "quick";
-    case Mode::kFull:
-      return "full";
-  }
-  return "full";
-}
-
 CharucoCalibrationViewSpec bench_view_spec() {
   Distortion lens;
   lens.k1 = -0.25;
@@ -65,9 +53,7 @@ int main(int argc, char** argv) {
       "against OpenCV 4.6's aruco module",
       "bench_boards.json", "20 corner views and 2 calibration sets, for iterating", 5};
   return waymark::bench::harness_main(argc, argv, description, [](const auto& args) {
-    const waymark::bench::Mode mode = args.smoke   ? waymark::bench::Mode::kSmoke
-                                      : args.quick ? waymark::bench::Mode::kQuick
-                                                   : waymark::bench::Mode::kFull;
+    const waymark::bench::Mode mode = waymark::bench::mode_of(args);
     return waymark::bench::run(mode, args);
   });
 }

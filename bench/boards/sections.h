@@ -11,10 +11,9 @@
 
 #include <waymark/sim/charuco_calibration_views.h>
 
-namespace waymark::bench {
+#include "harness_main.h"
 
-enum class Mode { kSmoke, kQuick, kFull };
-std::string mode_name(Mode mode);
+namespace waymark::bench {
 
 // The board and camera of both sections: charuco:9x6:30mm:22.5mm:aruco_6x6_250 (40 inner
 // corners) seen by a 1280x720 camera with barrel distortion (k1 -0.25, k2 0.08).

@@ -30,7 +30,8 @@ struct Resolution {
   std::string name() const { return std::to_string(width_px) + "x" + std::to_string(height_px); }
 };
 
-struct Mode {
+// What a mode (harness_main.h) runs.
+struct ModeSettings {
   std::string name;
   std::vector<Resolution> resolutions;
   int board_frames_9x6 = 0;       // per resolution
@@ -42,11 +43,11 @@ struct Mode {
 // The numbers we quote: ~6 minutes of CPU on the 2-core reference machine, most of it in
 // findChessboardCornersSB (0.4-1.3 s a call) and in findChessboardCorners on frames where it
 // fails (up to several seconds a call).
-Mode full_mode() { return {"full", {{640, 480}, {1280, 720}}, 40, 25, 6, 12}; }
+ModeSettings full_mode() { return {"full", {{640, 480}, {1280, 720}}, 40, 25, 6, 12}; }
 // 640x480 only: OpenCV's finders alone take ~1 s per 1280x720 frame.
-Mode quick_mode() { return {"quick", {{640, 480}}, 12, 8, 2, 3}; }
+ModeSettings quick_mode() { return {"quick", {{640, 480}}, 12, 8, 2, 3}; }
 // A tiny set for the ctest smoke test: checks that everything runs, not the numbers.
-Mode smoke_mode() { return {"smoke", {{320, 240}}, 1, 1, 1, 0}; }
+ModeSettings smoke_mode() { return {"smoke", {{320, 240}}, 1, 1, 1, 0}; }
 
 // Writes every frame as PNG, named by resolution, grid and index as in the JSON's "frames", so
 // a miss can be looked at.
@@ -61,7 +62,7 @@ void save_frames(const std::filesystem::path& dir, const std::string& prefix,
   }
 }
 
-int run(const Mode& mode, std::uint64_t seed, const RunOptions& run_options,
+int run(const ModeSettings& mode, std::uint64_t seed, const RunOptions& run_options,
         const std::string& json_path, const std::string& frames_dir) {
   // Single-threaded, so every method is measured as one core runs it (OpenCV and mrgingham
   // would otherwise spread some calls over a thread pool and the others would not).
@@ -134,9 +135,11 @@ int main(int argc, char** argv) {
   return waymark::bench::harness_main(argc, argv, description, [](const auto& args) {
     waymark::bench::RunOptions run_options;
     run_options.repeats = args.repeats;
-    const waymark::bench::Mode mode = args.smoke   ? waymark::bench::smoke_mode()
-                                      : args.quick ? waymark::bench::quick_mode()
-                                                   : waymark::bench::full_mode();
-    return waymark::bench::run(mode, args.seed, run_options, args.json_path, args.frames_dir);
+    const waymark::bench::Mode mode = waymark::bench::mode_of(args);
+    const waymark::bench::ModeSettings settings =
+        mode == waymark::bench::Mode::kSmoke   ? waymark::bench::smoke_mode()
+        : mode == waymark::bench::Mode::kQuick ? waymark::bench::quick_mode()
+                                               : waymark::bench::full_mode();
+    return waymark::bench::run(settings, args.seed, run_options, args.json_path, args.frames_dir);
   });
 }

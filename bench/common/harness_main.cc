@@ -55,6 +55,22 @@ void write_json_report(const std::string& path, const nlohmann::json& json) {
   write_file_atomically(path, json.dump(1) + "\n");
 }
 
+Mode mode_of(const HarnessArgs& args) {
+  return args.smoke ? Mode::kSmoke : args.quick ? Mode::kQuick : Mode::kFull;
+}
+
+std::string mode_name(Mode mode) {
+  switch (mode) {
+    case Mode::kFull:
+      return "full";
+    case Mode::kQuick:
+      return "quick";
+    case Mode::kSmoke:
+      return "smoke";
+  }
+  return "full";
+}
+
 double load_at_start(std::ostream& out) {
   const double load = load_average();
   out << "load average at start: " << load << " (" << std::thread::hardware_concurrency()

@@ -24,6 +24,15 @@ struct HarnessArgs {
   std::string section;     // empty: every section; else only the one of this name
 };
 
+// How much a harness runs, from --quick and --smoke.
+enum class Mode {
+  kFull,   // the numbers we quote
+  kQuick,  // fewer frames (and, for some harnesses, one resolution), for iterating
+  kSmoke,  // a tiny run for ctest: checks the harness, not the numbers
+};
+Mode mode_of(const HarnessArgs& args);
+std::string mode_name(Mode mode);  // "full", "quick", "smoke": the report's "mode"
+
 struct HarnessDescription {
   std::string title;              // the --help line
   std::string default_json_path;  // e.g. "bench_markers.json"

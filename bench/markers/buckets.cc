@@ -91,17 +91,6 @@ BucketSpec foreign_families_bucket(Resolution resolution, int markers_per_family
 
 }  // namespace
 
-std::string mode_name(Mode mode) {
-  switch (mode) {
-    case Mode::kFull:
-      return "full";
-    case Mode::kQuick:
-      return "quick";
-    default:
-      return "smoke";
-  }
-}
-
 std::vector<BucketSpec> bucket_specs(Mode mode, std::uint64_t seed) {
   std::vector<BucketSpec> specs;
   const bool full = mode == Mode::kFull;

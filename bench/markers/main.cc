@@ -90,9 +90,7 @@ int main(int argc, char** argv) {
   return waymark::bench::harness_main(argc, argv, description, [](const auto& args) {
     waymark::bench::RunOptions run_options;
     run_options.repeats = args.repeats;
-    const waymark::bench::Mode mode = args.smoke   ? waymark::bench::Mode::kSmoke
-                                      : args.quick ? waymark::bench::Mode::kQuick
-                                                   : waymark::bench::Mode::kFull;
+    const waymark::bench::Mode mode = waymark::bench::mode_of(args);
     return waymark::bench::run(mode, args.seed, run_options, args.json_path, args.frames_dir);
   });
 }

@@ -12,18 +12,6 @@
 
 namespace waymark::bench {
 
-std::string mode_name(Mode mode) {
-  switch (mode) {
-    case Mode::kSmoke:
-      return "smoke";
-    case Mode::kQuick:
-      return "quick";
-    case Mode::kFull:
-      return "full";
-  }
-  return "full";
-}
-
 namespace {
 
 int run(Mode mode, const HarnessArgs& args) {
@@ -59,9 +47,7 @@ int main(int argc, char** argv) {
       5,
       {"accuracy", "agv", "ambiguity", "speed"}};
   return waymark::bench::harness_main(argc, argv, description, [](const auto& args) {
-    const waymark::bench::Mode mode = args.smoke   ? waymark::bench::Mode::kSmoke
-                                      : args.quick ? waymark::bench::Mode::kQuick
-                                                   : waymark::bench::Mode::kFull;
+    const waymark::bench::Mode mode = waymark::bench::mode_of(args);
     return waymark::bench::run(mode, args);
   });
 }

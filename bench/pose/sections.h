@@ -8,10 +8,9 @@
 
 #include <nlohmann/json.hpp>
 
-namespace waymark::bench {
+#include "harness_main.h"
 
-enum class Mode { kSmoke, kQuick, kFull };
-std::string mode_name(Mode mode);
+namespace waymark::bench {
 
 // A frame's seed: sections, cells and frames never share one (random_marker_view's views from
 // nearby seeds are independent).
