@@ -19,3 +19,14 @@ if(marker_peers)
     PRIVATE opencv_aruco)
   waymark_set_compile_options(waymark_bench_marker_methods)
 endif()
+
+# ViSP's AprilTag images with their cameras, sizes and poses (visp_apriltag.h): bench/markers
+# scores corners on them, bench/pose poses.
+if(marker_peers)
+  add_library(waymark_bench_visp STATIC visp_apriltag.cc)
+  target_include_directories(waymark_bench_visp PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+  target_link_libraries(waymark_bench_visp
+    PUBLIC waymark_core opencv_core
+    PRIVATE waymark_markers opencv_imgcodecs)
+  waymark_set_compile_options(waymark_bench_visp)
+endif()

@@ -11,7 +11,7 @@ add_executable(waymark_bench_markers
 target_link_libraries(waymark_bench_markers PRIVATE
   waymark_detect waymark_sim waymark_markers waymark_io AprilTag::AprilTag
   opencv_core opencv_imgproc opencv_imgcodecs opencv_aruco
-  waymark_bench_marker_methods waymark_bench_common nlohmann_json::nlohmann_json)
+  waymark_bench_marker_methods waymark_bench_visp waymark_bench_common nlohmann_json::nlohmann_json)
 waymark_set_compile_options(waymark_bench_markers)
 
 # Smoke test: the harness runs every method on a tiny set (320x240, one frame per bucket, and

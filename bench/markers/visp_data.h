@@ -1,13 +1,11 @@
 #pragma once
-// Frames the project did not make: ViSP's AprilTag test images (Debian visp-images-data, GPL-2,
-// read in place from /usr/share/visp-images-data/ViSP-images/AprilTag/), with their truth
-// converted to waymark's convention (bench/README.md, "Markers", has the formats and checks):
+// Frames the project did not make: ViSP's AprilTag test images (bench/common/visp_apriltag.h
+// reads the images, families, sizes, cameras and poses), with corner truth in waymark's
+// convention (bench/README.md, "Markers", has the formats and checks):
 //
-// * renders: one image per AprilTag family (tag16h5, tagCircle21h7, tag25h9, tag36h11,
-//   tagStandard41h12, tagCustom48h12, tagCircle49h12, tagStandard52h13), five tags each (ids 0..4,
-//   ids 3 and 4 half the size), at 640x480 and 1920x1080. Truth at 640x480: ViSP's corner files
-//   (libapriltag's own corners); at 1920x1080: ViSP's poses projected with the intrinsics of
-//   ViSP's perfApriltagDetection test.
+// * renders: one image per AprilTag family, five tags each, at 640x480 and 1920x1080. Truth at
+//   640x480: ViSP's corner files (libapriltag's own corners); at 1920x1080: ViSP's poses
+//   projected with the render's camera.
 // * photo: AprilTag.pgm (640x480), twelve tag36h11 (ids 8..19) photographed; truth: ViSP's
 //   ground_truth_detection.txt (libapriltag's corners on it).
 //

@@ -1,6 +1,7 @@
 // waymark_bench_pose: single-marker pose accuracy against AprilTag 3 and OpenCV, the AGV
 // set-up's inter-marker distances, the planar ambiguity, and what solving costs against
-// detecting, on seeded frames rendered in-process. See bench/README.md ("Marker poses").
+// detecting, on seeded frames rendered in-process, and poses on ViSP's AprilTag images. See
+// bench/README.md ("Marker poses").
 
 #include <iostream>
 
@@ -31,6 +32,7 @@ int run(Mode mode, const HarnessArgs& args) {
   if (wanted("agv")) json["agv"] = run_agv(mode, args.seed, std::cout);
   if (wanted("ambiguity")) json["ambiguity"] = run_ambiguity(mode, args.seed, std::cout);
   if (wanted("speed")) json["speed"] = run_speed(mode, args.seed, args.repeats, std::cout);
+  if (wanted("visp")) json["visp"] = run_visp(mode, std::cout);
   finish_report(json, load_at_begin, args.json_path, std::cout);
   return 0;
 }
@@ -41,11 +43,11 @@ int run(Mode mode, const HarnessArgs& args) {
 int main(int argc, char** argv) {
   const waymark::bench::HarnessDescription description{
       "waymark marker pose benchmark: accuracy against AprilTag 3 and OpenCV, the AGV set-up, "
-      "ambiguity and solve/detect time",
+      "ambiguity, solve/detect time and ViSP's images",
       "bench_pose.json",
       "640x480 only and fewer frames, for iterating",
       5,
-      {"accuracy", "agv", "ambiguity", "speed"}};
+      {"accuracy", "agv", "ambiguity", "speed", "visp"}};
   return waymark::bench::harness_main(argc, argv, description, [](const auto& args) {
     const waymark::bench::Mode mode = waymark::bench::mode_of(args);
     return waymark::bench::run(mode, args);

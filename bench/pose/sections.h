@@ -1,6 +1,7 @@
 #pragma once
-// The benchmark's four sections (bench/README.md, "Marker poses"). Each renders its own seeded
-// frames in-process, runs the methods on them, prints its Markdown to `out` and returns its JSON.
+// The benchmark's five sections (bench/README.md, "Marker poses"). Each renders its own seeded
+// frames in-process (section 5 reads ViSP's images), runs the methods on them, prints its Markdown
+// to `out` and returns its JSON.
 
 #include <cstdint>
 #include <ostream>
@@ -29,5 +30,9 @@ nlohmann::json run_agv(Mode mode, std::uint64_t seed, std::ostream& out);
 nlohmann::json run_ambiguity(Mode mode, std::uint64_t seed, std::ostream& out);
 // 4. Solving every marker's pose of a frame against detecting the frame (waymark).
 nlohmann::json run_speed(Mode mode, std::uint64_t seed, int repeats, std::ostream& out);
+// 5. ViSP's AprilTag images (visp_apriltag.h): renders against their true poses (640x480, and
+// 1920x1080 but in smoke mode), the photo against ViSP's own estimate. Returns a cell per set,
+// family and method, plus each method's over every family it reads ("all read").
+nlohmann::json run_visp(Mode mode, std::ostream& out);
 
 }  // namespace waymark::bench

@@ -49,3 +49,32 @@ string(JSON ratio TYPE "${json}" speed ratio_solve_to_detect_median)
 if(NOT ratio STREQUAL "NUMBER")
   message(FATAL_ERROR "no solve/detect ratio in the speed section")
 endif()
+# ViSP's images (640x480 renders and the photo): 8 families x 3 AprilTag-reading methods + 3 x 2
+# OpenCV, an "all read" row per method (5), the photo's 5. Every AprilTag-reading method finds
+# every tag, and its pose lies within 2 degrees and 3 % of the distance of ViSP's (the worst
+# family, circle49h12, is at 1.1 degrees and 2.8 %): a tag frame turned the wrong way, a wrong
+# size or a wrong truth conversion (visp_apriltag.cc) shows as 90 to 180 degrees or tens of %.
+string(JSON count LENGTH "${json}" visp)
+if(NOT count EQUAL 40)
+  message(FATAL_ERROR "expected 40 visp cells, got ${count}")
+endif()
+math(EXPR last_visp "${count} - 1")
+foreach(i RANGE ${last_visp})
+  string(JSON method GET "${json}" visp ${i} method)
+  string(JSON set GET "${json}" visp ${i} set)
+  string(JSON family GET "${json}" visp ${i} family)
+  if(method MATCHES "^(waymark|apriltag|apriltag_ippe)$")
+    string(JSON found GET "${json}" visp ${i} found)
+    string(JSON tags GET "${json}" visp ${i} tags)
+    string(JSON rotation GET "${json}" visp ${i} rotation_max_deg)
+    string(JSON translation GET "${json}" visp ${i} translation_max_pct)
+    if(NOT found EQUAL tags)
+      message(FATAL_ERROR "visp ${set} ${family}: ${method} found ${found} of ${tags} tags")
+    endif()
+    if(rotation GREATER 2 OR translation GREATER 3)
+      message(FATAL_ERROR "visp ${set} ${family}: ${method} is ${rotation} deg and "
+                          "${translation} % of the distance from ViSP's pose: is the truth "
+                          "converted right (bench/common/visp_apriltag.cc)?")
+    endif()
+  endif()
+endforeach()
