@@ -11,6 +11,7 @@ add_executable(waymark_cli
   detect_command.cc
   marker_record.cc
   marker_run.cc
+  map_build_markers.cc
   map_build_report.cc
   map_command.cc
   map_record.cc

@@ -1,4 +1,5 @@
-// waymark map build --camera FILE --family F --side S --anchor ID -o map.yml IMAGES...
+// waymark map build --camera FILE (--family F --side S | --markers marker:FAMILY:SIDE ...)
+//                   --anchor [FAMILY:]ID -o map.yml IMAGES...
 // A marker map from overlapping photos of markers whose positions are unknown
 // (maps/map_builder.h): the map file on disk, the report on stdout (--json: as JSON), progress
 // and the unreadable images on stderr.
@@ -21,6 +22,7 @@
 
 #include "commands.h"
 #include "common_options.h"
+#include "map_build_markers.h"
 #include "map_build_report.h"
 
 namespace waymark::cli {
@@ -30,7 +32,8 @@ struct MapBuildArgs {
   std::string camera_file;
   std::string family;
   std::string side;
-  int anchor = 0;
+  std::vector<std::string> markers;
+  std::string anchor;
   std::string output;
   std::vector<std::string> inputs;
   bool json = false;
@@ -38,9 +41,10 @@ struct MapBuildArgs {
   double moved_px = MapBuildOptions{}.moved_rms_px;
 };
 
-// Every frame's markers of the family; unreadable frames are named on stderr and counted.
+// Every frame's markers of the families; unreadable frames are named on stderr and counted.
 std::vector<MapBuildView> detect_views(const std::vector<std::string>& inputs, const Camera& camera,
-                                       const MarkerFamily& family, int* unreadable) {
+                                       const std::vector<MarkerFamilySpec>& families,
+                                       int* unreadable) {
   for (const std::string& input : inputs) {
     if (names_camera(input)) {
       throw InvalidArgument(input +
@@ -49,7 +53,9 @@ std::vector<MapBuildView> detect_views(const std::vector<std::string>& inputs, c
     }
   }
   MarkerDetectorOptions detector_options;
-  detector_options.families = {std::string(family.name())};
+  detector_options.families.clear();  // not the default family
+  for (const MarkerFamilySpec& f : families)
+    detector_options.families.push_back(std::string(f.family->name()));
   const MarkerDetector detector(detector_options);
   const std::unique_ptr<FrameSource> source = open_frame_source(inputs, {});
   std::vector<MapBuildView> views;
@@ -66,24 +72,24 @@ std::vector<MapBuildView> detect_views(const std::vector<std::string>& inputs, c
 }
 
 void run_map_build(const MapBuildArgs& args) {
-  const MarkerFamily& family = marker_family(args.family);  // names the known ones if unknown
-  MarkerFamilySpec markers;
-  try {
-    markers = parse_marker_family_spec("marker:" + std::string(family.name()) + ":" + args.side);
-  } catch (const InvalidArgument& e) {
-    throw InvalidArgument("--side " + args.side + ": " + e.what());
-  }
+  const std::vector<MarkerFamilySpec> families =
+      map_build_families(args.family, args.side, args.markers);
+  const MapAnchor anchor = map_build_anchor(args.anchor, families);
   const Camera camera = load_camera(args.camera_file);
   MapBuildOptions options;
-  options.anchor_family = markers.family;
-  options.anchor_id = args.anchor;
-  const double side_m = markers.side_m;
-  options.side_m = [side_m](const MarkerFamily&, int) { return side_m; };
+  options.anchor_family = anchor.family;
+  options.anchor_id = anchor.id;
+  // Only the families given are detected, so every marker seen has its family's side.
+  options.side_m = [families](const MarkerFamily& family, int) {
+    for (const MarkerFamilySpec& f : families) {
+      if (f.family == &family) return f.side_m;
+    }
+    return 0.0;  // refused by build_marker_map, naming the marker
+  };
   options.moved_rms_px = args.moved_px;
   options.validate();  // before the images are read: a bad --anchor is known at once
   int unreadable = 0;
-  const std::vector<MapBuildView> views =
-      detect_views(args.inputs, camera, *markers.family, &unreadable);
+  const std::vector<MapBuildView> views = detect_views(args.inputs, camera, families, &unreadable);
   const MarkerMapBuild build = build_marker_map(camera, views, options);
   save_marker_map(build.map, args.output);
   if (args.json) {
@@ -100,12 +106,19 @@ void add_build_command(CLI::App& map) {
   CLI::App* cmd = map.add_subcommand(
       "build", "Build a marker map from overlapping photos of markers by bundle adjustment");
   add_camera_option(*cmd, args->camera_file);
-  cmd->add_option("--family", args->family, "the markers' family, e.g. apriltag_36h11")->required();
+  cmd->add_option("--family", args->family,
+                  "the markers' family, e.g. apriltag_36h11, when there is one (with --side)");
   cmd->add_option("--side", args->side,
-                  "every marker's printed side, e.g. 120mm (or border=LENGTH, see below)")
-      ->required();
+                  "every marker's printed side, e.g. 120mm (or border=LENGTH, see below)");
+  cmd->add_option("--markers", args->markers,
+                  "instead of --family/--side: a family and its printed side as "
+                  "marker:FAMILY:SIDE, e.g. marker:apriltag_36h11:120mm; repeat it for each "
+                  "family (each family once)")
+      // One spec per --markers, so that the photos after it stay inputs.
+      ->allow_extra_args(false);
   cmd->add_option("--anchor", args->anchor,
-                  "id of the marker whose frame is the map frame (it must be in the photos)")
+                  "the marker whose frame is the map frame (it must be in the photos): its id, "
+                  "or FAMILY:ID when several families are mapped")
       ->required();
   cmd->add_option("-o,--output", args->output,
                   "map file to write (YAML, examples/maps/README.md); a failed build leaves a "
@@ -122,10 +135,14 @@ void add_build_command(CLI::App& map) {
       ->check(CLI::PositiveNumber)
       ->capture_default_str();
   cmd->callback([args] { run_map_build(*args); });
-  cmd->footer(std::string("Photos should overlap: every marker in at least 2 photos, each photo\n"
-                          "with several markers. Markers that no chain of photos links to the\n"
-                          "anchor, and markers moved between photos, are named and left out;\n"
-                          "markers seen once or poorly constrained are named in the report.\n") +
+  cmd->footer(std::string("Markers of several families, each printed at its own size:\n"
+                          "  --markers marker:apriltag_36h11:120mm --markers "
+                          "marker:aruco_6x6_250:80mm\n"
+                          "  --anchor apriltag_36h11:0\n") +
+              "Photos should overlap: every marker in at least 2 photos, each photo\n"
+              "with several markers. Markers that no chain of photos links to the\n"
+              "anchor, and markers moved between photos, are named and left out;\n"
+              "markers seen once or poorly constrained are named in the report.\n" +
               kMarkerSizeHelp + "\n" + kLengthHelp + "\n" + kExitCodesHelp + "\n");
 }
 

@@ -1090,6 +1090,52 @@ TEST_F(CliTest, MapBuildWritesTheMapAndNamesTheMovedMarker) {
   EXPECT_EQ(report["views"].size(), 2u);
 }
 
+// The same sheet with markers 3 and 4 printed as aruco_6x6_250 of 40 mm: --markers gives each
+// family its own side, and the aruco markers land where the layout puts them (a side of 50 mm
+// for them would place them a quarter farther from the camera, centimetres off).
+TEST_F(CliTest, MapBuildTakesASidePerFamily) {
+  const fs::path source = WAYMARK_SOURCE_DIR;
+  std::ifstream in(source / "examples/scenes/a4_map.yaml");
+  std::string scene((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  for (const char* id : {"3", "4"}) {
+    const std::string from = std::string("marker:apriltag_36h11:") + id + ":50mm";
+    ASSERT_NE(scene.find(from), std::string::npos);
+    scene.replace(scene.find(from), from.size(),
+                  std::string("marker:aruco_6x6_250:") + id + ":40mm");
+  }
+  const fs::path scene_file = dir_ / "two_families.yaml";
+  std::ofstream(scene_file) << scene;
+  ASSERT_EQ(run("render " + scene_file.string() + " -o " + (dir_ / "two").string()).exit_code, 0);
+  const fs::path map_file = dir_ / "two.yml";
+  const CliRun r =
+      run("map build --camera " + (source / "examples/scenes/markers_desk_camera.yml").string() +
+          " --markers marker:apriltag_36h11:50mm --markers marker:aruco_6x6_250:40mm "
+          "--anchor apriltag_36h11:0 -o " +
+          map_file.string() + " " + (dir_ / "two").string());
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const waymark::MarkerMap map = waymark::load_marker_map(map_file);
+  // Marker 5 (36h11) moved in the second frame and is left out.
+  ASSERT_EQ(map.markers().size(), 5u);
+  const struct {
+    std::string family;
+    int id;
+    double side_m, x_m, y_m;
+  } expected[] = {{"apriltag_36h11", 0, 0.05, 0, 0},
+                  {"apriltag_36h11", 1, 0.05, 0.1175, 0},
+                  {"apriltag_36h11", 2, 0.05, 0.235, 0},
+                  {"aruco_6x6_250", 3, 0.04, 0, -0.15},
+                  {"aruco_6x6_250", 4, 0.04, 0.1175, -0.15}};
+  for (std::size_t i = 0; i < 5; ++i) {
+    const auto& m = map.markers()[i];
+    EXPECT_EQ(m.family->name(), expected[i].family) << i;
+    EXPECT_EQ(m.id, expected[i].id) << i;
+    EXPECT_DOUBLE_EQ(m.side_m, expected[i].side_m) << i;
+    EXPECT_NEAR(m.map_from_marker.translation_m().x(), expected[i].x_m, 2e-3) << i;
+    EXPECT_NEAR(m.map_from_marker.translation_m().y(), expected[i].y_m, 2e-3) << i;
+    EXPECT_NEAR(m.map_from_marker.translation_m().z(), 0, 2e-3) << i;
+  }
+}
+
 // A build that cannot be made: "error: " naming why, exit 2, and the -o file as it was (or
 // none, when there was none).
 TEST_F(CliTest, FailedMapBuildLeavesTheMapFileAsItWas) {
@@ -1113,6 +1159,27 @@ TEST_F(CliTest, FailedMapBuildLeavesTheMapFileAsItWas) {
                 "a map needs at least 2 images"},
            Case{"--family apriltag_99h9 --side 50mm --anchor 0" + photos,
                 "unknown marker family 'apriltag_99h9'"},
+           Case{"--side 50mm --anchor 0" + photos, "--side 50mm without --family"},
+           Case{"--family apriltag_36h11 --anchor 0" + photos,
+                "--family apriltag_36h11 without --side"},
+           Case{"--anchor 0" + photos, "no markers to map"},
+           Case{"--family apriltag_36h11 --side 50mm --markers marker:aruco_6x6_250:40mm "
+                "--anchor 0" +
+                    photos,
+                "--family/--side and --markers together"},
+           Case{"--markers marker:apriltag_36h11:50mm --markers marker:apriltag_36h11:60mm "
+                "--anchor 0" +
+                    photos,
+                "apriltag_36h11 is given twice with two sides"},
+           Case{"--markers marker:apriltag_36h11:50mm --markers marker:aruco_6x6_250:40mm "
+                "--anchor 0" +
+                    photos,
+                "name the anchor's as --anchor FAMILY:ID"},
+           Case{"--markers marker:apriltag_36h11:50mm --anchor aruco_6x6_250:0" + photos,
+                "aruco_6x6_250 is not among the families mapped"},
+           Case{"--markers marker:apriltag_36h11:0:50mm --anchor 0" + photos, "--markers"},
+           Case{"--markers marker:apriltag_36h11:50mm --anchor zero" + photos,
+                "--anchor zero: expected a marker id"},
        }) {
     for (const bool existing : {true, false}) {
       const fs::path map_file = dir_ / "map.yml";

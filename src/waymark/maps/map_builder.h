@@ -60,7 +60,7 @@ struct MapBuildOptions {
   const MarkerFamily* anchor_family = nullptr;
   int anchor_id = 0;
   // The printed side of a marker, metres (the marker size, family.h). REQUIRED. The CLI gives
-  // one side for the whole family; a value that is not positive and finite is refused when the
+  // one side per family (map build --markers); a value that is not positive and finite is refused when the
   // marker is first seen.
   std::function<double(const MarkerFamily& family, int id)> side_m;
   // A marker's corners missing their place in one view by more than this after the adjustment,
