@@ -23,6 +23,8 @@ const char* status_name(MarkerOutcome outcome) {
       return "moved";
     case MarkerOutcome::kUnconnected:
       return "unconnected";
+    case MarkerOutcome::kTwoPrints:
+      return "two_prints";
   }
   return "";
 }
@@ -41,6 +43,13 @@ void write_marker(std::ostream& out, const MarkerBuildReport& m,
   out << "  " << m.family->name() << " id " << m.id << ": ";
   if (m.outcome == MarkerOutcome::kUnconnected) {
     out << describe(m.outcome) << " (seen in " << m.views.size() << " views)\n";
+    return;
+  }
+  if (m.outcome == MarkerOutcome::kTwoPrints) {
+    out << describe(m.outcome) << ": in " << m.views_seen_twice.size() << " of " << m.views.size()
+        << " views:";
+    for (std::size_t view : m.views_seen_twice) out << " " << views[view].name;
+    out << "\n";
     return;
   }
   if (m.outcome == MarkerOutcome::kMoved) {
@@ -89,7 +98,7 @@ nlohmann::json map_build_json(const MarkerMapBuild& build) {
                              {"id", m.id},
                              {"status", status_name(m.outcome)},
                              {"views", m.views.size()}};
-    if (m.outcome != MarkerOutcome::kUnconnected) {
+    if (m.outcome == MarkerOutcome::kMapped || m.outcome == MarkerOutcome::kMoved) {
       record["reprojection_rms_px"] = m.reprojection_rms_px;
     }
     if (m.outcome == MarkerOutcome::kMapped) {
@@ -105,6 +114,11 @@ nlohmann::json map_build_json(const MarkerMapBuild& build) {
             {{"source", build.views[view].name}, {"reprojection_rms_px", rms_px}});
       }
       record["disagreeing_views"] = disagreeing;
+    }
+    if (m.outcome == MarkerOutcome::kTwoPrints) {
+      nlohmann::json twice = nlohmann::json::array();
+      for (std::size_t view : m.views_seen_twice) twice.push_back(build.views[view].name);
+      record["views_seen_twice"] = twice;
     }
     markers.push_back(record);
   }

@@ -14,9 +14,9 @@ namespace waymark::cli {
 // its RMS and markers; then the totals.
 void write_map_build_report(std::ostream& out, const MarkerMapBuild& build);
 
-// The same fields: "markers" (family, id, status, views, reprojection_rms_px, sigma_mm,
-// caveats, disagreeing_views), "views" (source, posed, markers_used, reprojection_rms_px),
-// "reprojection_rms_px", "corner_sigma_px".
+// The same fields: "markers" (family, id, status: mapped, moved, unconnected or two_prints;
+// views, reprojection_rms_px, sigma_mm, caveats, disagreeing_views, views_seen_twice), "views"
+// (source, posed, markers_used, reprojection_rms_px), "reprojection_rms_px", "corner_sigma_px".
 nlohmann::json map_build_json(const MarkerMapBuild& build);
 
 }  // namespace waymark::cli

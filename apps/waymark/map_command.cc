@@ -138,7 +138,7 @@ void add_build_command(CLI::App& map) {
   cmd->footer(std::string("Markers of several families, each printed at its own size:\n"
                           "  --markers marker:apriltag_36h11:120mm --markers "
                           "marker:aruco_6x6_250:80mm\n"
-                          "  --anchor apriltag_36h11:0\n") +
+                          "  --anchor apriltag_36h11:0\n\n") +
               "Photos should overlap: every marker in at least 2 photos, each photo\n"
               "with several markers. Markers that no chain of photos links to the\n"
               "anchor, and markers moved between photos, are named and left out;\n"

@@ -11,6 +11,7 @@
 #include <map>
 #include <sstream>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include <gtest/gtest.h>
@@ -21,6 +22,7 @@
 #include <waymark/core/camera.h>
 #include <waymark/core/rigid3.h>
 #include <waymark/maps/marker_map_file.h>
+#include <waymark/markers/family.h>
 #include <waymark/sim/charuco_calibration_views.h>
 
 namespace {
@@ -1090,21 +1092,27 @@ TEST_F(CliTest, MapBuildWritesTheMapAndNamesTheMovedMarker) {
   EXPECT_EQ(report["views"].size(), 2u);
 }
 
+// examples/scenes/a4_map.yaml with some marker specs replaced, written to `scene_file`.
+void write_edited_a4_scene(const fs::path& scene_file,
+                           const std::vector<std::pair<std::string, std::string>>& replacements) {
+  std::ifstream in(fs::path(WAYMARK_SOURCE_DIR) / "examples/scenes/a4_map.yaml");
+  std::string scene((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  for (const auto& [from, to] : replacements) {
+    ASSERT_NE(scene.find(from), std::string::npos) << from;
+    scene.replace(scene.find(from), from.size(), to);
+  }
+  std::ofstream(scene_file) << scene;
+}
+
 // The same sheet with markers 3 and 4 printed as aruco_6x6_250 of 40 mm: --markers gives each
 // family its own side, and the aruco markers land where the layout puts them (a side of 50 mm
 // for them would place them a quarter farther from the camera, centimetres off).
 TEST_F(CliTest, MapBuildTakesASidePerFamily) {
   const fs::path source = WAYMARK_SOURCE_DIR;
-  std::ifstream in(source / "examples/scenes/a4_map.yaml");
-  std::string scene((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  for (const char* id : {"3", "4"}) {
-    const std::string from = std::string("marker:apriltag_36h11:") + id + ":50mm";
-    ASSERT_NE(scene.find(from), std::string::npos);
-    scene.replace(scene.find(from), from.size(),
-                  std::string("marker:aruco_6x6_250:") + id + ":40mm");
-  }
   const fs::path scene_file = dir_ / "two_families.yaml";
-  std::ofstream(scene_file) << scene;
+  write_edited_a4_scene(scene_file,
+                        {{"marker:apriltag_36h11:3:50mm", "marker:aruco_6x6_250:3:40mm"},
+                         {"marker:apriltag_36h11:4:50mm", "marker:aruco_6x6_250:4:40mm"}});
   ASSERT_EQ(run("render " + scene_file.string() + " -o " + (dir_ / "two").string()).exit_code, 0);
   const fs::path map_file = dir_ / "two.yml";
   const CliRun r =
@@ -1134,6 +1142,48 @@ TEST_F(CliTest, MapBuildTakesASidePerFamily) {
     EXPECT_NEAR(m.map_from_marker.translation_m().y(), expected[i].y_m, 2e-3) << i;
     EXPECT_NEAR(m.map_from_marker.translation_m().z(), 0, 2e-3) << i;
   }
+}
+
+// The sheet with marker 4 printed as a second id 1: both photos show id 1 at two places, so it is
+// named as printed twice and left out, not averaged into one marker; an anchor printed twice
+// fails the build, naming it.
+TEST_F(CliTest, MapBuildNamesTwoPrintsOfOneId) {
+  const fs::path source = WAYMARK_SOURCE_DIR;
+  const fs::path scene_file = dir_ / "twice.yaml";
+  write_edited_a4_scene(scene_file,
+                        {{"marker:apriltag_36h11:4:50mm", "marker:apriltag_36h11:1:50mm"}});
+  ASSERT_EQ(run("render " + scene_file.string() + " -o " + (dir_ / "twice").string()).exit_code, 0);
+  const fs::path map_file = dir_ / "twice.yml";
+  const std::string args = "map build --camera " +
+                           (source / "examples/scenes/markers_desk_camera.yml").string() +
+                           " --family apriltag_36h11 --side 50mm -o " + map_file.string() + " " +
+                           (dir_ / "twice").string();
+  const CliRun r = run(args + " --anchor 0");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.out.find("apriltag_36h11 id 1: left out: two prints of its id (seen at two places "
+                       "in one photo): in 2 of 2 views"),
+            std::string::npos)
+      << r.out;
+  const waymark::MarkerMap map = waymark::load_marker_map(map_file);
+  EXPECT_EQ(map.markers().size(), 3u);  // 0, 2 and 3; 5 moved in the second photo
+  EXPECT_EQ(map.find(waymark::marker_family("apriltag_36h11"), 1), nullptr);
+  const CliRun json = run(args + " --anchor 0 --json");
+  ASSERT_EQ(json.exit_code, 0) << json.err;
+  bool named = false;
+  const auto report = nlohmann::json::parse(json.out);
+  for (const auto& m : report["markers"]) {
+    if (m["id"] != 1) continue;
+    named = true;
+    EXPECT_EQ(m["status"], "two_prints");
+    EXPECT_EQ(m["views_seen_twice"].size(), 2u);
+  }
+  EXPECT_TRUE(named) << json.out;
+  fs::remove(map_file);
+  const CliRun anchor = run(args + " --anchor 1");
+  EXPECT_EQ(anchor.exit_code, 2);
+  EXPECT_NE(anchor.err.find("the anchor, apriltag_36h11 id 1, is printed twice"), std::string::npos)
+      << anchor.err;
+  EXPECT_FALSE(fs::exists(map_file));
 }
 
 // A build that cannot be made: "error: " naming why, exit 2, and the -o file as it was (or

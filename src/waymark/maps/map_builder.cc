@@ -36,6 +36,20 @@ double checked_side_m(const MapBuildOptions& options, const MarkerFamily& family
   return side_m;
 }
 
+// Step 1, two prints: a marker with more than one observation in view `view` (its latest) is
+// printed twice; it is left out.
+void leave_out_markers_seen_twice(BuildProblem& problem, std::size_t view) {
+  std::map<std::size_t, int> count;
+  for (auto o = problem.observations.rbegin(); o != problem.observations.rend() && o->view == view;
+       ++o)
+    ++count[o->marker];
+  for (const auto& [marker, observations] : count) {
+    if (observations < 2) continue;
+    problem.markers[marker].left_out = true;
+    problem.markers[marker].views_seen_twice.push_back(view);
+  }
+}
+
 // Step 1: every detection as an observation of its marker, with its own pose.
 BuildProblem collect(const Camera& camera, const std::vector<MapBuildView>& views,
                      const MapBuildOptions& options) {
@@ -63,6 +77,7 @@ BuildProblem collect(const Camera& camera, const std::vector<MapBuildView>& view
       }
       problem.observations.push_back(std::move(o));
     }
+    leave_out_markers_seen_twice(problem, v);
   }
   return problem;
 }
@@ -137,7 +152,7 @@ MarkerBuildReport mapped_report(const BuildProblem& problem, std::size_t i,
                                 const internal::MapAdjustment& adjustment, double sigma_px,
                                 const MapBuildOptions& options) {
   const BuildMarker& m = problem.markers[i];
-  MarkerBuildReport report{m.family, m.id, MarkerOutcome::kMapped, {}, 0, {}, {}, {}};
+  MarkerBuildReport report{m.family, m.id, MarkerOutcome::kMapped, {}, 0, {}, {}, {}, {}};
   Fit fit;
   bool only_ambiguous = true;
   for (const BuildObservation& o : problem.observations) {
@@ -166,7 +181,8 @@ MarkerBuildReport mapped_report(const BuildProblem& problem, std::size_t i,
 std::vector<std::size_t> views_of(const BuildProblem& problem, std::size_t marker) {
   std::vector<std::size_t> views;
   for (const BuildObservation& o : problem.observations) {
-    if (o.marker == marker) views.push_back(o.view);
+    // Observations come in view order; a marker printed twice has two in one view.
+    if (o.marker == marker && (views.empty() || views.back() != o.view)) views.push_back(o.view);
   }
   return views;
 }
@@ -212,7 +228,21 @@ MarkerMapBuild make_result(const BuildProblem& problem, const std::vector<MapBui
                              mm.rms_px,
                              mm.disagreeing_views,
                              Eigen::Vector3d::Zero(),
+                             {},
                              {}});
+  }
+  for (std::size_t i : order) {
+    const BuildMarker& m = problem.markers[i];
+    if (m.views_seen_twice.empty()) continue;
+    build.markers.push_back({m.family,
+                             m.id,
+                             MarkerOutcome::kTwoPrints,
+                             views_of(problem, i),
+                             0,
+                             {},
+                             Eigen::Vector3d::Zero(),
+                             {},
+                             m.views_seen_twice});
   }
   for (std::size_t i : order) {
     const BuildMarker& m = problem.markers[i];
@@ -224,6 +254,7 @@ MarkerMapBuild make_result(const BuildProblem& problem, const std::vector<MapBui
                              0,
                              {},
                              Eigen::Vector3d::Zero(),
+                             {},
                              {}});
   }
   for (std::size_t v = 0; v < problem.views.size(); ++v) {
@@ -273,9 +304,11 @@ const char* describe(MarkerOutcome outcome) {
     case MarkerOutcome::kMapped:
       return "mapped";
     case MarkerOutcome::kMoved:
-      return "left out: moved between photos (its views disagree)";
+      return "left out: moved between photos, or two prints of its id (its views disagree)";
     case MarkerOutcome::kUnconnected:
       return "left out: no chain of views links it to the anchor";
+    case MarkerOutcome::kTwoPrints:
+      return "left out: two prints of its id (seen at two places in one photo)";
   }
   return "";
 }
@@ -293,6 +326,12 @@ MarkerMapBuild build_marker_map(const Camera& camera, const std::vector<MapBuild
                           " images; check the family and that the markers are in view");
   }
   problem.anchor = find_anchor(problem, options, views.size());
+  const BuildMarker& anchor = problem.markers[problem.anchor];
+  if (!anchor.views_seen_twice.empty()) {
+    throw InvalidArgument("the anchor, " + marker_name(*anchor.family, anchor.id) +
+                          ", is printed twice: " + views[anchor.views_seen_twice.front()].name +
+                          " shows it at two places; remove one print, or choose another anchor");
+  }
 
   std::vector<MovedMarker> moved;
   while (true) {

@@ -4,6 +4,9 @@
 //
 // How (build_marker_map):
 //  1. Every detection's own pose, both solutions of its planar ambiguity (pose/marker_pose.h).
+//     A marker whose id one photo shows at two places or more is two prints with the same id
+//     (the detector reports every place): no single pose fits both, and averaging them would
+//     place it where neither is. It is named with those photos and left out from the start.
 //  2. Initialisation (maps/internal/map_initialisation.h): the anchor at the identity; then, in
 //     turn, the unposed views that see the most placed markers get their camera_from_map from
 //     those markers (maps/map_pose.h: joint, with outliers rejected and the ambiguity resolved
@@ -15,11 +18,12 @@
 //     errors through the camera's distortion model, under a Huber loss.
 //  4. Moved markers: a marker whose corners, after the adjustment, miss in some view by more
 //     than `moved_rms_px` has observations that disagree with each other (it was moved between
-//     photos, or is two prints with the same id). The worst such marker is left out of the map,
-//     named with the views that disagree, and the adjustment is run again; until none is left.
-//     Why the whole marker and not its worst views: which of its positions is the current one
-//     no photo says, and a map that places a marker where it may no longer be gives wrong poses
-//     later, while a marker missing from the map costs nothing but coverage.
+//     photos, or is two prints with the same id never seen together in one photo). The worst such
+//     marker is left out of the map, named with the views that disagree, and the adjustment is run
+//     again; until none is left. Why the whole marker and not its worst views: which of its
+//     positions is the current one no photo says, and a map that places a marker where it may no
+//     longer be gives wrong poses later, while a marker missing from the map costs nothing but
+//     coverage.
 //  5. The report: per marker its RMS, views and the position's standard deviations from the
 //     adjustment's covariance, with a caveat for every marker that is poorly constrained; per
 //     view its RMS.
@@ -30,7 +34,9 @@
 // the initialisation alone: 0.122 mm, 0.051 mm), 0.043 px RMS, position sigmas 0.06-0.16 mm.
 // One marker slid 30 mm along its wall in 10 of the photos: named as moved, with the 9 of its 28
 // views that saw it moved (the tenth did not see it), and left out; the other 11 within 0.054
-// mm. About 0.5 s per build there.
+// mm. About 0.5 s per build there. A second print of one marker's id 0.2 m above the others, in
+// 12 of those photos (7 showing both): named as printed twice with those 7 and left out, the
+// other 11 within 0.104 mm (before, the build failed on a duplicate map entry).
 
 #include <cstddef>
 #include <functional>
@@ -60,8 +66,8 @@ struct MapBuildOptions {
   const MarkerFamily* anchor_family = nullptr;
   int anchor_id = 0;
   // The printed side of a marker, metres (the marker size, family.h). REQUIRED. The CLI gives
-  // one side per family (map build --markers); a value that is not positive and finite is refused when the
-  // marker is first seen.
+  // one side per family (map build --markers); a value that is not positive and finite is refused
+  // when the marker is first seen.
   std::function<double(const MarkerFamily& family, int id)> side_m;
   // A marker's corners missing their place in one view by more than this after the adjustment,
   // RMS pixels, mark it as moved (step 4). The detector's corners are good to about 0.1 px on
@@ -98,6 +104,7 @@ enum class MarkerOutcome {
   kMapped,       // in the map
   kMoved,        // left out: its observations disagree (step 4)
   kUnconnected,  // left out: no chain of views links it to the anchor
+  kTwoPrints,    // left out: some view shows its id at two places (step 1)
 };
 const char* describe(MarkerOutcome outcome);
 
@@ -113,6 +120,8 @@ struct MarkerBuildReport {
   // kMapped: the standard deviations of its centre in the map frame, mm (zero for the anchor).
   Eigen::Vector3d position_sigma_mm = Eigen::Vector3d::Zero();
   std::vector<MarkerCaveat> caveats;  // kMapped only; empty when well constrained
+  // kTwoPrints: the views that show its id at two places or more.
+  std::vector<std::size_t> views_seen_twice;
 };
 
 struct ViewBuildReport {
@@ -133,9 +142,10 @@ struct MarkerMapBuild {
 
 // Throws InvalidArgument for: options that fail validate(), fewer than 2 views, no markers
 // detected in any view, an anchor seen in no view (the message names the markers that were
-// seen), a side_m that is not positive, and an anchor whose own observations disagree (it
-// moved between photos: the map frame would move with it; choose another anchor). Markers that
-// cannot be linked to the anchor, and moved markers, are reported, not thrown.
+// seen), a side_m that is not positive, an anchor seen at two places in one view (two prints
+// share its id), and an anchor whose own observations disagree (it moved between photos: the
+// map frame would move with it; choose another anchor). Markers that cannot be linked to the
+// anchor, moved markers and markers printed twice are reported, not thrown.
 MarkerMapBuild build_marker_map(const Camera& camera, const std::vector<MapBuildView>& views,
                                 const MapBuildOptions& options);
 

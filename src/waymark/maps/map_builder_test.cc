@@ -1,5 +1,6 @@
 // Map building on rendered photos of 12 markers on two walls: positions against the truth in
-// the anchor's frame, a marker moved between photos named and left out, and the bad inputs.
+// the anchor's frame, a marker moved between photos and one printed twice named and left out,
+// and the bad inputs.
 
 #include <waymark/maps/map_builder.h>
 
@@ -69,7 +70,12 @@ Rigid3 random_camera_from_world(std::mt19937_64& rng) {
   return world_from_camera.inverse();
 }
 
-Scene wall_scene(const Rigid3& camera_from_world, bool moved) {
+// A second print of id kTwicePrintedId, on wall A above the others (0.3 m up, between the
+// columns of ids 0 and 1), for the photos that show two prints of one id.
+constexpr int kTwicePrintedId = 3;
+const Rigid3 kSecondPrintInWorld(Eigen::Quaterniond::Identity(), {-0.25, 0.3, 0});
+
+Scene wall_scene(const Rigid3& camera_from_world, bool moved, bool second_print = false) {
   Scene scene;
   scene.camera = test_camera();
   for (int id = 0; id < kMarkers; ++id) {
@@ -79,6 +85,12 @@ Scene wall_scene(const Rigid3& camera_from_world, bool moved) {
     const std::string spec = "marker:apriltag_36h11:" + std::to_string(id) + ":120mm";
     scene.targets.push_back(
         {"tag" + std::to_string(id), target_print_from_spec(spec), camera_from_world * world_from});
+  }
+  if (second_print) {
+    scene.targets.push_back({"second_print",
+                             target_print_from_spec("marker:apriltag_36h11:" +
+                                                    std::to_string(kTwicePrintedId) + ":120mm"),
+                             camera_from_world * kSecondPrintInWorld});
   }
   scene.background.kind = Background::Kind::kTexture;
   scene.background.grey = 120;
@@ -206,6 +218,74 @@ TEST(MapBuilder, MarkerMovedBetweenPhotosIsNamedAndLeftOut) {
   std::printf("with marker %d moved: the other 11 within max %.3f mm, mean %.3f mm\n", kMovedId,
               e.max_mm, e.mean_mm);
   EXPECT_LT(e.max_mm, 1.0);
+}
+
+// Photos of the walls with a second print of id kTwicePrintedId: the first 12 views of photos().
+const std::vector<MapBuildView>& photos_with_second_print() {
+  static const std::vector<MapBuildView> views = [] {
+    std::mt19937_64 rng(14);
+    const MarkerDetector detector;
+    std::vector<MapBuildView> out;
+    for (int v = 0; v < 12; ++v) {
+      const Rigid3 camera_from_world = random_camera_from_world(rng);
+      const std::uint64_t seed = rng();
+      out.push_back({"view" + std::to_string(v),
+                     detector.detect(
+                         view_of(render(wall_scene(camera_from_world, false, true), seed).gray))});
+    }
+    return out;
+  }();
+  return views;
+}
+
+// Two prints of one id in the same photos: the detector reports both (it keeps every place),
+// and the builder must neither average them into one marker nor call it moved, but name it as
+// printed twice, with the photos that show both, and leave it out.
+TEST(MapBuilder, TwoPrintsOfOneIdAreNamedAndLeftOut) {
+  const std::vector<MapBuildView>& views = photos_with_second_print();
+  std::size_t views_with_both = 0;
+  for (const MapBuildView& v : views) {
+    views_with_both += std::count_if(v.markers.begin(), v.markers.end(),
+                                     [](const auto& d) { return d.id == kTwicePrintedId; }) == 2;
+  }
+  ASSERT_GE(views_with_both, 2u) << "the scene should show both prints in several photos";
+  const MarkerMapBuild build = build_marker_map(test_camera(), views, options_for_anchor(0));
+  const MarkerBuildReport* twice = report_of(build, kTwicePrintedId);
+  ASSERT_NE(twice, nullptr);
+  EXPECT_EQ(twice->outcome, MarkerOutcome::kTwoPrints);
+  EXPECT_EQ(twice->views_seen_twice.size(), views_with_both);
+  for (std::size_t v : twice->views_seen_twice) {
+    EXPECT_EQ(std::count_if(views[v].markers.begin(), views[v].markers.end(),
+                            [](const auto& d) { return d.id == kTwicePrintedId; }),
+              2)
+        << views[v].name;
+  }
+  EXPECT_EQ(build.map.find(family(), kTwicePrintedId), nullptr);
+  for (const MarkerBuildReport& r : build.markers) {
+    if (r.id != kTwicePrintedId) {
+      EXPECT_EQ(r.outcome, MarkerOutcome::kMapped) << "id " << r.id;
+    }
+  }
+  const PositionErrors e = position_errors(build, 0);
+  std::printf(
+      "two prints of id %d seen together in %zu of %zu photos: left out; the other %d "
+      "within max %.3f mm\n",
+      kTwicePrintedId, views_with_both, views.size(), e.markers, e.max_mm);
+  EXPECT_EQ(e.markers, kMarkers - 1);
+  EXPECT_LT(e.max_mm, 1.0);
+}
+
+TEST(MapBuilder, AnAnchorPrintedTwiceIsRefused) {
+  try {
+    build_marker_map(test_camera(), photos_with_second_print(),
+                     options_for_anchor(kTwicePrintedId));
+    FAIL() << "no error";
+  } catch (const InvalidArgument& e) {
+    const std::string message = e.what();
+    EXPECT_NE(message.find("the anchor, apriltag_36h11 id 3, is printed twice"), std::string::npos)
+        << message;
+    EXPECT_NE(message.find("choose another anchor"), std::string::npos) << message;
+  }
 }
 
 // Detections by projecting the true corners: for the checks that need no image.

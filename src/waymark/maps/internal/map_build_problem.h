@@ -21,7 +21,9 @@ struct BuildMarker {
   int id = 0;
   double side_m = 0;
   std::array<Eigen::Vector3d, 4> corners_in_marker;  // marker_geometry.h's, at side_m
-  bool left_out = false;  // moved (map_builder.h, step 4): no longer placed or used
+  bool left_out = false;  // moved or printed twice (map_builder.h): no longer placed or used
+  // The views that show its id at two places or more (map_builder.h, step 1): printed twice.
+  std::vector<std::size_t> views_seen_twice;
   bool placed = false;
   Rigid3 map_from_marker;
 };
