@@ -115,9 +115,7 @@ std::string ratio(double waymark, double best_peer) {
 }  // namespace
 
 nlohmann::json run_accuracy(Mode mode, std::uint64_t seed, std::ostream& out) {
-  const std::vector<PoseMethod> methods = {waymark_pose_method(), apriltag_pose_method(),
-                                           apriltag_ippe_method(), opencv_ippe_method(false),
-                                           opencv_ippe_method(true)};
+  const std::vector<PoseMethod> methods = single_marker_pose_methods();
   std::vector<Resolution> resolutions = {{640, 480}};
   if (mode == Mode::kFull) resolutions.push_back({1280, 720});
   const int frames = mode == Mode::kFull ? 80 : mode == Mode::kQuick ? 12 : 2;

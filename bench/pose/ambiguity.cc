@@ -33,9 +33,7 @@ double pct(int part, int whole) { return whole > 0 ? 100.0 * part / whole : std:
 }  // namespace
 
 nlohmann::json run_ambiguity(Mode mode, std::uint64_t seed, std::ostream& out) {
-  const std::vector<PoseMethod> methods = {waymark_pose_method(), apriltag_pose_method(),
-                                           apriltag_ippe_method(), opencv_ippe_method(false),
-                                           opencv_ippe_method(true)};
+  const std::vector<PoseMethod> methods = single_marker_pose_methods();
   MarkerViewSpec spec;
   spec.families = {"apriltag_36h11"};
   spec.markers_per_image = 4;

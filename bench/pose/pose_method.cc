@@ -153,4 +153,9 @@ PoseMethod opencv_ippe_method(bool subpix) {
                      ") + cv::solvePnP SOLVEPNP_IPPE_SQUARE on its corners");
 }
 
+std::vector<PoseMethod> single_marker_pose_methods() {
+  return {waymark_pose_method(), apriltag_pose_method(), apriltag_ippe_method(),
+          opencv_ippe_method(false), opencv_ippe_method(true)};
+}
+
 }  // namespace waymark::bench

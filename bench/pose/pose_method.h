@@ -45,4 +45,8 @@ PoseMethod apriltag_ippe_method();
 // corners) and cv::solvePnP SOLVEPNP_IPPE_SQUARE on its corners.
 PoseMethod opencv_ippe_method(bool subpix);
 
+// The five above, in the reports' order: waymark, apriltag, apriltag_ippe, opencv_ippe,
+// opencv_subpix_ippe.
+std::vector<PoseMethod> single_marker_pose_methods();
+
 }  // namespace waymark::bench

@@ -5,6 +5,7 @@
 #include <iostream>
 #include <map>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "pose_error.h"
@@ -30,10 +31,8 @@ struct Errors {
   }
 };
 
-double max_of(const std::vector<double>& v) {
-  return v.empty() ? std::numeric_limits<double>::quiet_NaN()
-                   : *std::max_element(v.begin(), v.end());
-}
+// The largest value, NaN for none (quantile 1).
+double max_of(const std::vector<double>& v) { return quantile(v, 1); }
 
 // Each tag's pose from `method` against its truth. Tags of one size share an estimator (the
 // methods take one side per estimator); a tag is scored on the estimate of its id.
@@ -125,9 +124,7 @@ void run_photo(const std::vector<PoseMethod>& methods, nlohmann::json& cells, st
 }  // namespace
 
 nlohmann::json run_visp(Mode mode, std::ostream& out) {
-  const std::vector<PoseMethod> methods = {waymark_pose_method(), apriltag_pose_method(),
-                                           apriltag_ippe_method(), opencv_ippe_method(false),
-                                           opencv_ippe_method(true)};
+  const std::vector<PoseMethod> methods = single_marker_pose_methods();
   out << "## 5. Poses on ViSP's AprilTag images (visp-images-data)\n\n"
       << "Data we did not make (bench/common/visp_apriltag.h). Renders: one image per AprilTag "
          "family, five tags (ids 0..2 of ViSP tag size 0.25 m, ids 3 and 4 0.125 m, times "
