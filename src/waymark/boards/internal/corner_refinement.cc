@@ -27,37 +27,51 @@ float horizontal_sum(const Vector8& v) {
   return sum;
 }
 
-// Sobel gradients of a square patch, computed once and shared by the iterations (only the
-// weights move with the estimate). The patch's pixels and a one-pixel border are copied into
-// rows of one pitch, so that one branch-free loop over the whole copy (which the compiler runs
-// on many pixels at once) gives every gradient: a loop per row would spend most of its time on
-// the last few pixels of each. The border columns get gradients that wrap from row to row; no
-// window uses them.
+// Pixels a patch's gradient needs on each side: one for the binomial smoothing, one for Sobel.
+constexpr int kGradientBorderPx = 2;
+
+// Gradients of a square patch, computed once and shared by the iterations (only the weights
+// move with the estimate): Sobel of the patch smoothed by a 3x3 binomial ([1 2 1] / 4 each way).
+// Sobel alone differentiates across an edge with [-1 0 1], which undersamples an edge blurred
+// by less than about a pixel; the fit weighs each pixel by its squared gradient, so along an
+// edge close to a pixel row or column (every pixel at the same sub-pixel phase) it is drawn
+// towards the nearest pixel centre or boundary, up to 0.04 px at a phase of a quarter pixel
+// (measured on the ChArUco bench's views: the corners whose edges lie within 2 degrees of the
+// axes had three times the median error of those at 20 degrees or more, largest at phases
+// 0.25 and 0.75). Smoothing first halves that and cuts the 95th percentile by a fifth.
+// The patch's pixels and a two-pixel border are copied into rows of one pitch, so that one
+// branch-free loop over the whole copy (which the compiler runs on many pixels at once) gives
+// every value: a loop per row would spend most of its time on the last few pixels of each.
+// The border columns get values that wrap from row to row; no window uses them.
 class GradientPatch {
  public:
   // The buffers are the caller's, reused from patch to patch.
-  GradientPatch(std::vector<std::uint8_t>* grey, std::vector<float>* gradients)
-      : grey_(grey), gradients_(gradients) {}
+  GradientPatch(std::vector<std::uint8_t>* grey, std::vector<std::uint16_t>* smoothed,
+                std::vector<float>* gradients)
+      : grey_(grey), smoothed_(smoothed), gradients_(gradients) {}
 
-  // Covers pixels within `radius` of (cx, cy), clipped to where Sobel is defined.
+  // Covers pixels within `radius` of (cx, cy), clipped to where the gradient is defined.
   WAYMARK_SIMD_CLONES void fill(const GrayImageView& image, int cx, int cy, int radius) {
+    constexpr int b = kGradientBorderPx;
     cx_ = cx;
     cy_ = cy;
-    x0_ = std::max(1, cx - radius);
-    y0_ = std::max(1, cy - radius);
-    x1_ = std::min(image.width - 2, cx + radius);
-    y1_ = std::min(image.height - 2, cy + radius);
-    pitch_ = std::max(0, x1_ - x0_ + 1) + 2;
-    const std::size_t rows = static_cast<std::size_t>(std::max(0, y1_ - y0_ + 1)) + 2;
+    x0_ = std::max(b, cx - radius);
+    y0_ = std::max(b, cy - radius);
+    x1_ = std::min(image.width - 1 - b, cx + radius);
+    y1_ = std::min(image.height - 1 - b, cy + radius);
+    pitch_ = std::max(0, x1_ - x0_ + 1) + 2 * b;
+    const std::size_t rows = static_cast<std::size_t>(std::max(0, y1_ - y0_ + 1)) + 2 * b;
     const std::size_t size = rows * pitch_;
     if (grey_->size() < size) grey_->resize(size);
+    if (smoothed_->size() < size) smoothed_->resize(size);
     // kLanes spare floats: a row's last vector may reach past the patch (with zero weight).
     if (gradients_->size() < 2 * (size + kLanes)) gradients_->resize(2 * (size + kLanes));
-    for (int y = y0_ - 1; y <= y1_ + 1; ++y) {
-      std::memcpy(grey_->data() + (y - y0_ + 1) * pitch_, image.row(y) + x0_ - 1, pitch_);
+    for (int y = y0_ - b; y <= y1_ + b; ++y) {
+      std::memcpy(grey_->data() + (y - y0_ + b) * pitch_, image.row(y) + x0_ - b, pitch_);
     }
     gy_ = gradients_->data() + size + kLanes;
-    sobel(grey_->data(), static_cast<int>(size), gradients_->data(), gy_);
+    smooth(grey_->data(), static_cast<int>(size), smoothed_->data());
+    sobel(smoothed_->data(), static_cast<int>(size), gradients_->data(), gy_);
   }
   bool covers(int x0, int y0, int x1, int y1) const {
     return x0 >= x0_ && y0 >= y0_ && x1 <= x1_ && y1 <= y1_;
@@ -70,23 +84,37 @@ class GradientPatch {
 
  private:
   std::size_t index(int x, int y) const {
-    return static_cast<std::size_t>(y - y0_ + 1) * pitch_ + (x - x0_ + 1);
+    return static_cast<std::size_t>(y - y0_ + kGradientBorderPx) * pitch_ +
+           (x - x0_ + kGradientBorderPx);
   }
-  // gx and gy of every copied pixel that has both vertical neighbours in the copy.
-  void sobel(const std::uint8_t* __restrict grey, int size, float* __restrict gx,
-             float* __restrict gy) const {
+  // The 3x3 binomial sum (16 times the mean, at most 4080) of every copied pixel that has both
+  // vertical neighbours in the copy.
+  void smooth(const std::uint8_t* __restrict grey, int size, std::uint16_t* __restrict out) const {
     const int p = pitch_;
     for (int i = p + 1; i < size - p - 1; ++i) {
-      const int up_left = grey[i - p - 1], up = grey[i - p], up_right = grey[i - p + 1];
-      const int down_left = grey[i + p - 1], down = grey[i + p], down_right = grey[i + p + 1];
-      gx[i] = static_cast<float>((up_right + 2 * grey[i + 1] + down_right) -
-                                 (up_left + 2 * grey[i - 1] + down_left));
+      const int up = grey[i - p - 1] + 2 * grey[i - p] + grey[i - p + 1];
+      const int middle = grey[i - 1] + 2 * grey[i] + grey[i + 1];
+      const int down = grey[i + p - 1] + 2 * grey[i + p] + grey[i + p + 1];
+      out[i] = static_cast<std::uint16_t>(up + 2 * middle + down);
+    }
+  }
+  // Sobel gx and gy of every smoothed pixel that has both vertical neighbours smoothed. Their
+  // scale (16 times Sobel's) does not matter: the fit is the same for any.
+  void sobel(const std::uint16_t* __restrict s, int size, float* __restrict gx,
+             float* __restrict gy) const {
+    const int p = pitch_;
+    for (int i = 2 * p + 2; i < size - 2 * p - 2; ++i) {
+      const int up_left = s[i - p - 1], up = s[i - p], up_right = s[i - p + 1];
+      const int down_left = s[i + p - 1], down = s[i + p], down_right = s[i + p + 1];
+      gx[i] = static_cast<float>((up_right + 2 * s[i + 1] + down_right) -
+                                 (up_left + 2 * s[i - 1] + down_left));
       gy[i] =
           static_cast<float>((down_left + 2 * down + down_right) - (up_left + 2 * up + up_right));
     }
   }
 
   std::vector<std::uint8_t>* grey_;
+  std::vector<std::uint16_t>* smoothed_;
   std::vector<float>* gradients_;  // gx, kLanes spare floats, gy, kLanes spare floats
   float* gy_ = nullptr;
   int cx_ = 0, cy_ = 0;
@@ -105,17 +133,18 @@ struct WindowSums {
 };
 
 // The largest width (and height) of a window.
-constexpr int kMaxWindowSpan = 2 * kMaxRefinementHalfWindowPx + 1;
+constexpr int kMaxWindowSpan = 2 * kMaxRefinementHalfWindowPx + 2;
 
 // The window of one iteration: rows [y0, y1], row y spanning pixels [first_x[y - y0],
 // last_x[y - y0]] (none when first > last); pixel (x, y) weighs weight_x[x - x0] * weight_y[y -
-// y0].
+// y0] - edge_weight, or nothing when that is negative.
 struct Window {
   int x0, y0, y1;
   const int* first_x;
   const int* last_x;
   const float* weight_x;  // kLanes spare entries after the window's last column
   const float* weight_y;
+  float edge_weight;  // subtracted from every weight (those below it count as zero)
 };
 
 // The sums over the window, eight pixels of a row at a time; lanes past a row's end get zero
@@ -137,7 +166,8 @@ WAYMARK_SIMD_CLONES WindowSums sum_window(const GradientPatch& patch, const Wind
       __builtin_memcpy(&gy, gy_row + i, sizeof gy);
       __builtin_memcpy(&weight, weight_x + i, sizeof weight);
       const Vector8 lane = kLaneIndex + static_cast<float>(i);
-      const Vector8 v = lane <= last ? weight * weight_y : Vector8{};
+      const Vector8 tapered = weight * weight_y - window.edge_weight;
+      const Vector8 v = lane <= last && tapered > 0 ? tapered : Vector8{};
       const Vector8 rx = lane + rx_first;
       const Vector8 v_rx = v * rx, v_ry = v * ry;
       s.one += v;
@@ -194,22 +224,21 @@ std::optional<Eigen::Vector2d> CornerRefiner::refine(const GrayImageView& image,
                                                      const Eigen::Vector2d& initial_px,
                                                      const CornerRefinementOptions& options) {
   const int w = std::clamp(options.half_window_px, 1, kMaxRefinementHalfWindowPx);
-  // Gaussian weights with sigma = w/2 fall to e^-2 at the window's edge, so the window's square
-  // cut-off barely matters and the estimate stays symmetric about the current corner.
-  const GaussianWeights gaussian(1.0 / (2.0 * (0.5 * w) * (0.5 * w)));
-  // A round window: its corners would add little weight (e^-4) but a quarter of the work.
-  // half_row[d] is the half-width of the window's row d rows from its centre.
-  std::array<int, kMaxRefinementHalfWindowPx + 1> half_row;
-  for (int d = 0; d <= w; ++d) {
-    half_row[d] = static_cast<int>(std::sqrt((w + 0.5) * (w + 0.5) - d * d));
-  }
-  // The window's centre (a pixel) follows the estimate once it is this far away in x or y.
-  constexpr double kKeepWindowPx = 0.6;
-  int cx = 0, cy = 0;
+  const double radius_px = w + 0.5;
+  // Gaussian weights with sigma = w/2, less their value at radius_px (e^-2.25 for a 4 px
+  // window) and none past it: they fall to zero at the window's edge, so the window is round
+  // about the estimate itself and the fit a continuous function of it. The window used to be
+  // cut on whole pixels about the pixel nearest the estimate, its edge pixels weighing e^-2;
+  // the cut was off-centre by up to half a pixel, which drew the corner of a junction blurred by
+  // 2 px up to 0.04 px off (corner_refinement_test), and an estimate near a half pixel could
+  // flip between two windows whose fits were 0.03 px apart.
+  const double inv_two_sigma2 = 1.0 / (2.0 * (0.5 * w) * (0.5 * w));
+  const GaussianWeights gaussian(inv_two_sigma2);
+  const float edge_weight = static_cast<float>(std::exp(-radius_px * radius_px * inv_two_sigma2));
   // Room for the estimate to move before the gradients must be recomputed: the estimate from the
   // coarse level is within about a pixel, and a patch pixel costs more than a window pixel.
   constexpr int kPatchMarginPx = 2;
-  GradientPatch patch(&grey_, &gradients_);
+  GradientPatch patch(&grey_, &smoothed_, &gradients_);
   // The fit of a window centred on the estimate overshoots the corner: each move is about 0.28
   // of the one before and reverses it (measured on the bench's board frames), so the estimate
   // zigzags into the point whose window's fit is itself. Taking a fraction of each move damps
@@ -219,23 +248,26 @@ std::optional<Eigen::Vector2d> CornerRefiner::refine(const GrayImageView& image,
   constexpr double kStepFraction = 0.84;
   Eigen::Vector2d corner = initial_px;
   for (int iteration = 0; iteration < options.max_iterations; ++iteration) {
-    // The window is centred on the pixel nearest the estimate, except that an estimate near a
-    // half pixel keeps its window: otherwise it can flip between the two windows for ever (an
-    // eighth of the corners did, taking every iteration and ending 0.03 px off either's fit).
-    if (iteration == 0 ||
-        (corner - Eigen::Vector2d(cx, cy)).cwiseAbs().maxCoeff() > kKeepWindowPx) {
-      cx = static_cast<int>(std::lround(corner.x()));
-      cy = static_cast<int>(std::lround(corner.y()));
-    }
-    // Sobel needs one pixel on each side.
-    const int x0 = std::max(1, cx - w), x1 = std::min(image.width - 2, cx + w);
-    const int y0 = std::max(1, cy - w), y1 = std::min(image.height - 2, cy + w);
+    // The window: the pixels within radius_px of the estimate where the gradient is defined
+    // (kGradientBorderPx from the image's sides).
+    constexpr int b = kGradientBorderPx;
+    const int x0 = std::max(b, static_cast<int>(std::ceil(corner.x() - radius_px)));
+    const int x1 =
+        std::min(image.width - 1 - b, static_cast<int>(std::floor(corner.x() + radius_px)));
+    const int y0 = std::max(b, static_cast<int>(std::ceil(corner.y() - radius_px)));
+    const int y1 =
+        std::min(image.height - 1 - b, static_cast<int>(std::floor(corner.y() + radius_px)));
     if (x0 >= x1 || y0 >= y1) return std::nullopt;
-    if (!patch.covers(x0, y0, x1, y1)) patch.fill(image, cx, cy, w + kPatchMarginPx);
+    if (!patch.covers(x0, y0, x1, y1)) {
+      patch.fill(image, static_cast<int>(std::lround(corner.x())),
+                 static_cast<int>(std::lround(corner.y())), w + kPatchMarginPx);
+    }
     std::array<int, kMaxWindowSpan> first_x, last_x;
     for (int y = y0; y <= y1; ++y) {
-      first_x[y - y0] = std::max(x0, cx - half_row[std::abs(y - cy)]);
-      last_x[y - y0] = std::min(x1, cx + half_row[std::abs(y - cy)]);
+      const double dy = y - corner.y();
+      const double half_px = std::sqrt(std::max(0.0, radius_px * radius_px - dy * dy));
+      first_x[y - y0] = std::max(x0, static_cast<int>(std::ceil(corner.x() - half_px)));
+      last_x[y - y0] = std::min(x1, static_cast<int>(std::floor(corner.x() + half_px)));
     }
     // The Gaussian is separable: a row and a column of weights instead of (2w+1)^2. weight_x
     // has kLanes spare entries for the last vector of a row.
@@ -243,8 +275,8 @@ std::optional<Eigen::Vector2d> CornerRefiner::refine(const GrayImageView& image,
     std::array<float, kMaxWindowSpan> weight_y;
     gaussian.fill(x0, x1 - x0 + 1, corner.x(), weight_x.data());
     gaussian.fill(y0, y1 - y0 + 1, corner.y(), weight_y.data());
-    const WindowSums lanes = sum_window(
-        patch, {x0, y0, y1, first_x.data(), last_x.data(), weight_x.data(), weight_y.data()});
+    const WindowSums lanes = sum_window(patch, {x0, y0, y1, first_x.data(), last_x.data(),
+                                                weight_x.data(), weight_y.data(), edge_weight});
     const double weight_sum = horizontal_sum(lanes.one);
     const Eigen::Vector2d gradient_sum(horizontal_sum(lanes.gx), horizontal_sum(lanes.gy));
     const Eigen::Vector2d position_sum(horizontal_sum(lanes.rx), horizontal_sum(lanes.ry));

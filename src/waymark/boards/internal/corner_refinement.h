@@ -10,6 +10,8 @@
 // unbiased; the window is sized to the local square so that no other corner's edges enter it.
 // For the same reason the junction's own gradients average to zero over the window, so their
 // weighted mean is uneven lighting (a gradient, a hot spot) and is subtracted before the fit.
+// The gradients are Sobel's of the image smoothed by a 3x3 binomial: on Sobel's alone, an edge
+// that is sharp and near a pixel row or column draws the corner towards the pixel grid.
 
 #include <cstdint>
 #include <optional>
@@ -41,8 +43,9 @@ class CornerRefiner {
                                         const CornerRefinementOptions& options);
 
  private:
-  // The current patch: its pixels and their gradients.
+  // The current patch: its pixels, smoothed, and their gradients.
   std::vector<std::uint8_t> grey_;
+  std::vector<std::uint16_t> smoothed_;
   std::vector<float> gradients_;
 };
 
