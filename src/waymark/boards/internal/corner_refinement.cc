@@ -35,10 +35,11 @@ constexpr int kGradientBorderPx = 2;
 // Sobel alone differentiates across an edge with [-1 0 1], which undersamples an edge blurred
 // by less than about a pixel; the fit weighs each pixel by its squared gradient, so along an
 // edge close to a pixel row or column (every pixel at the same sub-pixel phase) it is drawn
-// towards the nearest pixel centre or boundary, up to 0.04 px at a phase of a quarter pixel
-// (measured on the ChArUco bench's views: the corners whose edges lie within 2 degrees of the
-// axes had three times the median error of those at 20 degrees or more, largest at phases
-// 0.25 and 0.75). Smoothing first halves that and cuts the 95th percentile by a fifth.
+// towards the nearest pixel centre or boundary, by 0.035 px at worst for a 0.5 px blur
+// (corner_refinement_test). On the ChArUco bench's views, noise-free, the corners whose edges
+// lie within 2 degrees of the axes had four times the median error of those at 20 degrees or
+// more, largest at phases 0.25 and 0.75. Smoothing first took that median from 0.023 to 0.016
+// px and the bench's 95th percentile from 0.034 to 0.027 px.
 // The patch's pixels and a two-pixel border are copied into rows of one pitch, so that one
 // branch-free loop over the whole copy (which the compiler runs on many pixels at once) gives
 // every value: a loop per row would spend most of its time on the last few pixels of each.
@@ -240,7 +241,8 @@ std::optional<Eigen::Vector2d> CornerRefiner::refine(const GrayImageView& image,
   constexpr int kPatchMarginPx = 2;
   GradientPatch patch(&grey_, &smoothed_, &gradients_);
   // The fit of a window centred on the estimate overshoots the corner: each move is about 0.28
-  // of the one before and reverses it (measured on the bench's board frames), so the estimate
+  // of the one before and reverses it (measured on the bench's board frames; 0.23 on the
+  // ChArUco bench's views since the window is round about the estimate), so the estimate
   // zigzags into the point whose window's fit is itself. Taking a fraction of each move damps
   // the zigzag and needs fewer iterations; 1 / (1 + 0.28) = 0.78 would cancel it, but stops
   // short enough of the fixed point to move the bench's corner errors by 0.0005 px, 0.84 by at

@@ -57,7 +57,7 @@ double largest_error_over_phases_px(double angle_rad, double blur_px, int half_w
 
 // Edges close to the pixel axes see every pixel along them at the same sub-pixel phase, so a
 // gradient that undersamples a sharp edge biases the corner coherently towards the pixel grid
-// (on Sobel of the raw pixels: 0.05 px at a quarter-pixel phase for a 0.5 px blur). This is
+// (on Sobel of the raw pixels: 0.035 px for a 0.5 px blur). This is
 // the case that set the ChArUco bench's 95th percentile.
 TEST(CornerRefiner, SharpEdgesNearThePixelAxesAreNotDrawnToThePixelGrid) {
   for (const double angle_deg : {0.0, 1.0, 3.0}) {
