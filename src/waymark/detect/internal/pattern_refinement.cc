@@ -95,6 +95,11 @@ struct Acceptance {
 constexpr int kStepsToReachLimit = 1;
 constexpr double kGiveUpLimitFactor = 1.3;
 constexpr double kGiveUpFromSidePx = 20;
+// Before the first step is evaluated, the linearised model predicts the residual after it. It is
+// no bound (on bench/markers the prediction was 0.35 to 3.6 times the residual then measured), but
+// every fit kept was predicted below 1.37 times its limit, and 333 of the 375 given up above 1.6,
+// among them most of ViSP's renders and photo: those are given up without the step's shading.
+constexpr double kGiveUpPredictedLimitFactor = 1.6;
 
 // Fewer pixels than this cannot pin the 11 parameters and the planes down.
 constexpr std::size_t kMinPixels = 40;
@@ -651,17 +656,36 @@ std::optional<Pass> minimise(Fit& fit, int cells, const Eigen::Matrix3d& start_i
   start_rms = std::sqrt(current.squared_sum / fit.size());
 
   double damping = kStartDamping;
-  int steps = 0;  // accepted
-  bool converged = false;
-  bool improved = false;
-  Pass trial;
-  for (int evaluation = 0; evaluation < kMaxEvaluations && !converged; ++evaluation) {
+  auto damped_step = [&]() -> std::optional<Vector> {
     Matrix a = current.normal;
     a.diagonal() *= 1 + damping;
     const Eigen::LDLT<Matrix> ldlt(a);
     if (ldlt.info() != Eigen::Success) return std::nullopt;
     const Vector step = ldlt.solve(current.gradient);
     if (!step.allFinite()) return std::nullopt;
+    return step;
+  };
+  std::optional<Vector> first_step = damped_step();
+  if (!first_step) return std::nullopt;
+  if (acceptance.may_give_up) {
+    // The weighted sum of squares after the step, of r - J step, from the normal equations.
+    const double decrease =
+        2 * first_step->dot(current.gradient) - first_step->dot(current.normal * *first_step);
+    const double predicted_rms =
+        std::sqrt(std::max(0.0, current.squared_sum - decrease) / fit.size());
+    if (predicted_rms >
+        kGiveUpPredictedLimitFactor * acceptance.max_rms(std::abs(current.light(3)))) {
+      return std::nullopt;
+    }
+  }
+  int steps = 0;  // accepted
+  bool converged = false;
+  bool improved = false;
+  Pass trial;
+  for (int evaluation = 0; evaluation < kMaxEvaluations && !converged; ++evaluation) {
+    const std::optional<Vector> next = evaluation == 0 ? first_step : damped_step();
+    if (!next) return std::nullopt;
+    const Vector& step = *next;
     trial.image_to_grid = fit.updated(current.image_to_grid, step);
     trial.corners = corners_of(trial.image_to_grid);
     trial.sigma_px = std::sqrt(std::clamp(current.sigma_px * current.sigma_px + step(8),
