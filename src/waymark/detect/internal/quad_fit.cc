@@ -141,6 +141,10 @@ std::optional<Line2> robust_side_line(const std::vector<Eigen::Vector2d>& run) {
       closest_support = support;
       closest_line = line;
     }
+    // A line within reach of every point has the most support, and one scoring n / ratio or more
+    // cannot be beaten by closeness either (no line scores more than n): the lines left cannot
+    // change the choice. Most sides of most blobs are clean, and stop at the first line.
+    if (support == n && (n < kMinCloserRunPoints || kCloserScoreRatio * score >= n)) break;
   }
   if (n >= kMinCloserRunPoints && closest_score > kCloserScoreRatio * best_support_score) {
     best_support = closest_support;
