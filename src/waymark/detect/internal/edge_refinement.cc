@@ -28,7 +28,10 @@ constexpr double kBlurredEdgeWidthPx = 2.2;
 // The peak of a blurred edge's gradient: the part above this fraction of its typical height.
 constexpr double kPeakFraction = 0.6;
 // Sample spacing along a blurred side's profiles, px.
-constexpr double kBlurredSampleSpacingPx = 0.5;
+// Half the unit profiles' spacing, so that every other sample of a blurred side's profile is one
+// of its unit profile's, sampled already.
+constexpr int kBlurredSamplesPerPx = 2;
+constexpr double kBlurredSampleSpacingPx = 1.0 / kBlurredSamplesPerPx;
 // The side is already known to this many px in the second pass.
 constexpr double kFinalPassOffsetPx = 0.5;
 // Half-width of the area window of a sharp edge in the second pass, px: it holds the whole step
@@ -94,6 +97,7 @@ struct Profile {
 // allocated afresh cost about a fifth of its measurement.
 struct SideBuffers {
   std::vector<double> greys;
+  std::vector<double> uncut_greys;  // the same before cut_at_light_peak
   std::vector<Profile> profiles;
   std::vector<double> dark_ends;
   std::vector<double> light_ends;
@@ -203,6 +207,7 @@ void sample_profiles(const GrayImageView& image, const SideFrame& frame, int cou
                      SideBuffers& buffers) {
   const std::size_t samples = static_cast<std::size_t>(2 * reach_px + 1);
   buffers.greys.clear();
+  buffers.uncut_greys.clear();
   buffers.profiles.clear();
   buffers.dark_ends.clear();
   buffers.light_ends.clear();
@@ -218,6 +223,7 @@ void sample_profiles(const GrayImageView& image, const SideFrame& frame, int cou
       buffers.greys.resize(profile.first);
       continue;
     }
+    buffers.uncut_greys.insert(buffers.uncut_greys.end(), greys, greys + samples);
     cut_at_light_peak(std::span<double>(greys, samples));
     buffers.dark_ends.push_back(greys[0]);
     buffers.light_ends.push_back(greys[samples - 1]);
@@ -280,7 +286,7 @@ class EdgePoints {
     // Once the side is known to within kFinalPassOffsetPx, a sharp step lies within
     // kSharpWindowPx of the base.
     window_px_ = final_pass ? std::min(reach, kSharpWindowPx) : reach;
-    fine_half_ = static_cast<int>(std::lround(reach / kBlurredSampleSpacingPx));
+    fine_half_ = kBlurredSamplesPerPx * reach;
   }
 
   Estimator estimator() const { return estimator_; }
@@ -391,14 +397,24 @@ class EdgePoints {
         window_px_, 1, window_dark, window_light - window_dark);
   }
 
-  // The blurred estimator's offset on a half-px profile through `profile`'s base.
+  // The blurred estimator's offset on a half-px profile through `profile`'s base. Its samples at
+  // whole px are the unit profile's (the same positions, bit for bit: k * 0.5 = k / 2 exactly for
+  // even k), and those between lie between two samples already inside the image.
   std::optional<double> peak_offset_of(const Profile& profile, double step) {
+    static_assert(kBlurredSamplesPerPx == 2, "every other fine sample is a unit sample");
     std::vector<double>& fine = buffers_.fine;
     fine.resize(static_cast<std::size_t>(2 * fine_half_ + 1));
-    if (!sample_line(image_, profile.base.x(), profile.base.y(), frame_.to_light.x(),
-                     frame_.to_light.y(), kBlurredSampleSpacingPx, -fine_half_, fine_half_,
-                     fine.data())) {
-      return std::nullopt;
+    const double* unit = &buffers_.uncut_greys[profile.first];
+    const Eigen::Vector2d& base = profile.base;
+    const Eigen::Vector2d& to_light = frame_.to_light;
+    for (int k = -fine_half_; k <= fine_half_; ++k) {
+      const std::size_t i = static_cast<std::size_t>(k + fine_half_);
+      if (i % 2 == 0) {
+        fine[i] = unit[i / 2];
+      } else {
+        const double t = k * kBlurredSampleSpacingPx;
+        fine[i] = sample_bilinear(image_, base.x() + t * to_light.x(), base.y() + t * to_light.y());
+      }
     }
     cut_at_light_peak(fine);
     // The side's typical peak height, scaled to this profile's step and sample spacing.
