@@ -127,6 +127,16 @@ struct NormalTable {
       pdf[static_cast<std::size_t>(i)] = std::exp(-0.5 * z * z) / std::sqrt(2 * M_PI);
     }
   }
+  // The CDF alone.
+  double cdf_at(double z) const {
+    const double t = (z + kTableReach) * (kTableSteps / (2 * kTableReach));
+    if (t <= 0) return 0;
+    if (t >= kTableSteps) return 1;
+    const int i = static_cast<int>(t);
+    const double f = t - i;
+    const std::size_t k = static_cast<std::size_t>(i);
+    return cdf[k] + f * (cdf[k + 1] - cdf[k]);
+  }
   void at(double z, double& cdf_out, double& pdf_out) const {
     const double t = (z + kTableReach) * (kTableSteps / (2 * kTableReach));
     if (t <= 0) {
@@ -175,6 +185,8 @@ struct AxisWeights {
   std::array<double, kMaxLines> d_u;
   std::array<double, kMaxLines> d_sigma;
 
+  // Without kDerivatives only the weights (d_u and d_sigma are left as they were).
+  template <bool kDerivatives>
   void compute(double u, double s, double inv_sigma) {
     const NormalTable& table = normal_table();
     const double inv_s = 1 / s;
@@ -184,6 +196,16 @@ struct AxisWeights {
     first = lo;
     count = hi - lo;
     double z_prev = (u - lo) * inv_s;
+    if constexpr (!kDerivatives) {
+      double cdf_prev = table.cdf_at(z_prev);
+      for (int i = 0; i < count; ++i) {
+        z_prev -= inv_s;
+        const double cdf = table.cdf_at(z_prev);
+        weight[static_cast<std::size_t>(i)] = cdf_prev - cdf;
+        cdf_prev = cdf;
+      }
+      return;
+    }
     double cdf_prev = 0;
     double pdf_prev = 0;
     table.at(z_prev, cdf_prev, pdf_prev);
@@ -314,7 +336,9 @@ class Fit {
   double huber_grey = 0;  // 0 = plain least squares
 
   // The geometric part of the model at every pixel; false when the blur spans more than
-  // kMaxBlurCells cells somewhere (or the homography folds the pattern).
+  // kMaxBlurCells cells somewhere (or the homography folds the pattern). Without kDerivatives
+  // only the coverage, for a cost alone: the derivatives are a good half of the work.
+  template <bool kDerivatives = true>
   bool shade(const Eigen::Matrix3d& image_to_grid, double sigma_px,
              std::vector<Shade>& shades) const {
     shades.resize(pixels_.size());
@@ -340,10 +364,20 @@ class Fit {
           !(std::abs(ux - centre_) < 2 * centre_ && std::abs(uy - centre_) < 2 * centre_)) {
         return false;
       }
-      ax.compute(ux, sx, inv_sigma);
-      ay.compute(uy, sy, inv_sigma);
+      ax.compute<kDerivatives>(ux, sx, inv_sigma);
+      ay.compute<kDerivatives>(uy, sy, inv_sigma);
       Shade& out = shades[n];
       out = Shade{};
+      if constexpr (!kDerivatives) {
+        for (int j = 0; j < ay.count; ++j) {
+          const double* whites = pattern_.row(ax.first, ay.first + j);
+          double s = 0;
+          for (int i = 0; i < ax.count; ++i)
+            s += whites[i] * ax.weight[static_cast<std::size_t>(i)];
+          out.coverage += ay.weight[static_cast<std::size_t>(j)] * s;
+        }
+        continue;
+      }
       for (int j = 0; j < ay.count; ++j) {
         const double* whites = pattern_.row(ax.first, ay.first + j);
         double s = 0;
@@ -504,7 +538,8 @@ double start_blur_sigma_px(const Pattern& pattern, int cells, const std::vector<
   double best = std::numeric_limits<double>::infinity();
   for (const double sigma_px : kStartSigmasPx) {
     double squared_sum = 0;
-    if (!search.shade(image_to_grid, sigma_px, shades) || !search.solve_light(shades, light)) {
+    if (!search.shade<false>(image_to_grid, sigma_px, shades) ||
+        !search.solve_light(shades, light)) {
       continue;
     }
     search.cost(shades, light, squared_sum);
@@ -627,9 +662,12 @@ struct Pass {
 std::optional<Pass> minimise(Fit& fit, int cells, const Eigen::Matrix3d& start_image_to_grid,
                              double start_sigma_px, const Acceptance& acceptance,
                              double& start_rms) {
-  auto run = [&fit](Pass& pass) {
-    if (!fit.shade(pass.image_to_grid, pass.sigma_px, pass.shades) ||
-        !fit.solve_light(pass.shades, pass.light) || std::abs(pass.light(3)) < 1) {
+  // `derivatives`: whether a step will be taken from the pass (linearise), which needs them.
+  auto run = [&fit](Pass& pass, bool derivatives) {
+    const bool shaded = derivatives
+                            ? fit.shade<true>(pass.image_to_grid, pass.sigma_px, pass.shades)
+                            : fit.shade<false>(pass.image_to_grid, pass.sigma_px, pass.shades);
+    if (!shaded || !fit.solve_light(pass.shades, pass.light) || std::abs(pass.light(3)) < 1) {
       return false;
     }
     if (fit.huber_grey == 0) {
@@ -650,7 +688,7 @@ std::optional<Pass> minimise(Fit& fit, int cells, const Eigen::Matrix3d& start_i
   current.image_to_grid = start_image_to_grid;
   current.corners = corners_of(start_image_to_grid);
   current.sigma_px = start_sigma_px;
-  if (!run(current)) return std::nullopt;
+  if (!run(current, true)) return std::nullopt;
   linearise(current);
   const double start_cost = current.cost;
   start_rms = std::sqrt(current.squared_sum / fit.size());
@@ -699,7 +737,8 @@ std::optional<Pass> minimise(Fit& fit, int cells, const Eigen::Matrix3d& start_i
       current.corners = trial.corners;
       current.sigma_px = trial.sigma_px;
       converged = true;
-    } else if (run(trial) && trial.cost < current.cost) {
+    } else if (run(trial, !(moved < kConvergedPx)) && trial.cost < current.cost) {
+      // (A trial moving less than kConvergedPx ends the fit if it is taken: no step from it.)
       std::swap(current, trial);
       damping = std::max(1e-7, 0.3 * damping);
       improved = true;
