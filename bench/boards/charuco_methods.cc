@@ -92,9 +92,7 @@ class OpenCvMethod : public CharucoMethod {
                                              ids);
       }
       if (corners_ == OpenCvCorners::kCornerSubPix && !corners.empty()) {
-        cv::cornerSubPix(
-            gray, corners, cv::Size(5, 5), cv::Size(-1, -1),
-            cv::TermCriteria(cv::TermCriteria::EPS + cv::TermCriteria::COUNT, 30, 0.01));
+        opencv_corner_subpix(gray, corners);
       }
       times.push_back(ms_since(start));
     }
@@ -112,6 +110,11 @@ class OpenCvMethod : public CharucoMethod {
 };
 
 }  // namespace
+
+void opencv_corner_subpix(const cv::Mat& gray, std::vector<cv::Point2f>& corners) {
+  cv::cornerSubPix(gray, corners, cv::Size(5, 5), cv::Size(-1, -1),
+                   cv::TermCriteria(cv::TermCriteria::EPS + cv::TermCriteria::COUNT, 30, 0.01));
+}
 
 std::unique_ptr<CharucoMethod> waymark_charuco_method(const CharucoBoardSpec& board) {
   return std::make_unique<WaymarkMethod>(board);

@@ -10,6 +10,7 @@
 
 #include <Eigen/Core>
 #include <opencv2/core/mat.hpp>
+#include <opencv2/core/types.hpp>
 
 #include <waymark/boards/charuco_print.h>
 
@@ -44,6 +45,10 @@ enum class OpenCvCorners {
 };
 std::unique_ptr<CharucoMethod> opencv_charuco_method(const CharucoBoardSpec& board,
                                                      OpenCvCorners corners);
+// cv::cornerSubPix as kCornerSubPix runs it (5x5 half-window, i.e. 11x11; 30 iterations or a
+// step under 0.01 px, OpenCV's tutorial termination), in place: the peer's refinement, and the
+// photos' check of waymark's corners (cornerSubPix started from them).
+void opencv_corner_subpix(const cv::Mat& gray, std::vector<cv::Point2f>& corners);
 
 // cv::aruco::calibrateCameraCharuco on the corners of each view (OpenCV's own; views with fewer
 // than 6 corners are left out, as waymark leaves them out), with the same

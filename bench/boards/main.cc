@@ -1,6 +1,7 @@
 // waymark_bench_boards: ChArUco corners on partly visible boards and calibration from them,
 // waymark against OpenCV 4.6's aruco module in the same run, on seeded views rendered
-// in-process. See bench/README.md ("ChArUco boards").
+// in-process, and ChArUco corners on OpenCV's tutorial photos. See bench/README.md ("ChArUco
+// boards").
 
 #include <iostream>
 
@@ -38,8 +39,12 @@ int run(Mode mode, const HarnessArgs& args) {
   json["seed"] = args.seed;
   json["mode"] = mode_name(mode);
   json["repeats"] = args.repeats;
-  json["cells"] = run_corners(mode, args.seed, args.repeats, std::cout);
-  json["calibration"] = run_calibration(mode, args.seed, std::cout);
+  const auto wanted = [&](const char* section) {
+    return args.section.empty() || args.section == section;
+  };
+  if (wanted("corners")) json["cells"] = run_corners(mode, args.seed, args.repeats, std::cout);
+  if (wanted("calibration")) json["calibration"] = run_calibration(mode, args.seed, std::cout);
+  if (wanted("photos")) json["photos"] = run_photos(args.repeats, std::cout);
   finish_report(json, load_at_begin, args.json_path, std::cout);
   return 0;
 }
@@ -49,9 +54,12 @@ int run(Mode mode, const HarnessArgs& args) {
 
 int main(int argc, char** argv) {
   const waymark::bench::HarnessDescription description{
-      "waymark ChArUco benchmark: corners on partly visible boards and calibration from them, "
-      "against OpenCV 4.6's aruco module",
-      "bench_boards.json", "20 corner views and 2 calibration sets, for iterating", 5};
+      "waymark ChArUco benchmark: corners on partly visible boards, calibration from them and "
+      "corners on OpenCV's tutorial photos, against OpenCV 4.6's aruco module",
+      "bench_boards.json",
+      "20 corner views and 2 calibration sets (the photos as ever), for iterating",
+      5,
+      {"corners", "calibration", "photos"}};
   return waymark::bench::harness_main(argc, argv, description, [](const auto& args) {
     const waymark::bench::Mode mode = waymark::bench::mode_of(args);
     return waymark::bench::run(mode, args);

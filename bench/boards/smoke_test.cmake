@@ -36,3 +36,26 @@ foreach(i RANGE 4)
     message(FATAL_ERROR "${method}: fx off by ${fx_error} px on the smoke set")
   endif()
 endforeach()
+# Photos: OpenCV's four ChArUco tutorial photos, the same in every mode.
+string(JSON count LENGTH "${json}" photos)
+if(NOT count EQUAL 4)
+  message(FATAL_ERROR "expected 4 photo rows, got ${count}")
+endif()
+string(JSON name GET "${json}" photos 0 photo)
+string(JSON ours LENGTH "${json}" photos 0 waymark_ids)
+string(JSON theirs LENGTH "${json}" photos 0 opencv_ids)
+string(JSON only_ours LENGTH "${json}" photos 0 only_waymark_ids)
+string(JSON to_opencv GET "${json}" photos 0 waymark_to_opencv_median_px)
+string(JSON to_subpix GET "${json}" photos 0 waymark_to_corner_subpix_mean_px)
+# On the clean photo OpenCV finds all 24 corners and waymark 12 (the others fail its X-junction
+# test where the print's squares do not meet, bench/README.md). A wrong board geometry or id
+# layout loses corners or gives ids OpenCV does not find; a corner at the wrong junction or a
+# half-pixel convention slip is 0.5 px or more from OpenCV's and from cornerSubPix's. The bounds
+# sit between what the photo gives (0.20 and 0.17 px) and what such a slip gives; the criterion
+# of 0.1 px to cornerSubPix is not met on this print (bench/README.md).
+if(NOT name STREQUAL "choriginal.jpg" OR ours LESS 10 OR theirs LESS 20 OR NOT only_ours EQUAL 0
+   OR to_opencv GREATER 0.3 OR to_subpix GREATER 0.25)
+  message(FATAL_ERROR "${name}: waymark ${ours} corners (${only_ours} that OpenCV lacks), OpenCV "
+                      "${theirs}; waymark to OpenCV median ${to_opencv} px, to cornerSubPix "
+                      "mean ${to_subpix} px: is the tutorial board right (photos.cc)?")
+endif()

@@ -1,6 +1,7 @@
 # What the benchmark harnesses share: the command line and report plumbing, statistics, and the
-# natural photos.
-add_library(waymark_bench_common STATIC harness_main.cc natural_photos.cc statistics.cc)
+# natural photos and OpenCV's ChArUco tutorial photos.
+add_library(waymark_bench_common STATIC
+  harness_main.cc natural_photos.cc charuco_photos.cc statistics.cc)
 target_include_directories(waymark_bench_common PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(waymark_bench_common
   PUBLIC nlohmann_json::nlohmann_json opencv_core

@@ -4,7 +4,6 @@ add_executable(waymark_bench_markers
   frame_set.cc
   visp_data.cc
   nearest_foreign_codes.cc
-  charuco_photos.cc
   runner.cc
   scoring.cc
   report.cc)

@@ -1,0 +1,191 @@
+// Section 3: ChArUco corners on OpenCV's tutorial photos of its printed 5x7 board. No truth
+// exists there, so the section reports what can be measured without one: which corners each
+// method finds, how far waymark's are from OpenCV's and from cv::cornerSubPix started from them,
+// and how well a homography fits each method's corners.
+
+#include <algorithm>
+#include <cmath>
+#include <memory>
+#include <set>
+#include <vector>
+
+#include <opencv2/calib3d.hpp>
+
+#include <waymark/boards/marker_board.h>
+
+#include "charuco_methods.h"
+#include "charuco_photos.h"
+#include "sections.h"
+#include "statistics.h"
+
+namespace waymark::bench {
+namespace {
+
+// Fewer corners than this leave a homography (8 unknowns) with too few residuals to say much.
+constexpr int kMinHomographyCorners = 8;
+
+// OpenCV's tutorial board as its tutorial creates it: CharucoBoard::create(5, 7, 0.04f, 0.02f,
+// DICT_6X6_250). The photos agree (bench/README.md): OpenCV finds markers 0..16 on choriginal
+// with every centre within 0.2 mm of this layout's through the homography of the corners.
+CharucoBoardSpec tutorial_board() {
+  CharucoBoardSpec board;
+  board.squares_x = 5;
+  board.squares_y = 7;
+  board.square_m = 0.04;
+  board.marker_m = 0.02;
+  board.family = "aruco_6x6_250";
+  return board;
+}
+
+std::vector<int> ids_of(const CharucoCorners& corners) {
+  std::vector<int> ids;
+  for (const auto& [id, px] : corners.px_by_id) ids.push_back(id);
+  return ids;
+}
+
+std::vector<int> ids_only_in(const CharucoCorners& a, const CharucoCorners& b) {
+  std::vector<int> ids;
+  for (const auto& [id, px] : a.px_by_id) {
+    if (!b.px_by_id.count(id)) ids.push_back(id);
+  }
+  return ids;
+}
+
+// RMS distance from the corners to the least-squares homography board plane -> image fitted to
+// them (cv::findHomography, method 0: all points, refined on the reprojection error), over the
+// corners of `ids`; NaN for fewer than kMinHomographyCorners. A flat print through a pinhole
+// camera fits exactly, so what remains is localisation noise plus the lens's distortion and the
+// paper's curl, which no corner finder removes.
+double homography_rms_px(const CharucoCorners& corners, const std::vector<int>& ids,
+                         const std::vector<Eigen::Vector3d>& corners_in_board) {
+  if (static_cast<int>(ids.size()) < kMinHomographyCorners) return NAN;
+  std::vector<cv::Point2d> board_m, image_px;
+  for (int id : ids) {
+    board_m.emplace_back(corners_in_board[id].x(), corners_in_board[id].y());
+    const Eigen::Vector2d& px = corners.px_by_id.at(id);
+    image_px.emplace_back(px.x(), px.y());
+  }
+  const cv::Mat image_from_board = cv::findHomography(board_m, image_px, 0);
+  if (image_from_board.empty()) return NAN;
+  std::vector<cv::Point2d> predicted_px;
+  cv::perspectiveTransform(board_m, predicted_px, image_from_board);
+  double sum_sq = 0;
+  for (std::size_t k = 0; k < ids.size(); ++k) {
+    const cv::Point2d d = predicted_px[k] - image_px[k];
+    sum_sq += d.dot(d);
+  }
+  return std::sqrt(sum_sq / static_cast<double>(ids.size()));
+}
+
+// Distances from waymark's corners to cv::cornerSubPix started from them: the project's
+// criterion for real photos (mean at most 0.1 px, as for the checkerboard photos,
+// boards/checkerboard_detector_photos_test.cc).
+std::vector<double> distances_to_corner_subpix_px(const cv::Mat& gray,
+                                                  const CharucoCorners& corners) {
+  std::vector<cv::Point2f> start, refined;
+  for (const auto& [id, px] : corners.px_by_id) {
+    start.emplace_back(static_cast<float>(px.x()), static_cast<float>(px.y()));
+  }
+  std::vector<double> distances;
+  if (start.empty()) return distances;
+  refined = start;
+  opencv_corner_subpix(gray, refined);
+  for (std::size_t k = 0; k < start.size(); ++k)
+    distances.push_back(cv::norm(refined[k] - start[k]));
+  return distances;
+}
+
+double mean(const std::vector<double>& values) {
+  if (values.empty()) return NAN;
+  double sum = 0;
+  for (double v : values) sum += v;
+  return sum / static_cast<double>(values.size());
+}
+
+std::string id_list(const std::vector<int>& ids) {
+  if (ids.empty()) return "-";
+  std::string text = std::to_string(ids.front());
+  for (std::size_t k = 1; k < ids.size(); ++k) {
+    text += ' ';
+    text += std::to_string(ids[k]);
+  }
+  return text;
+}
+
+}  // namespace
+
+nlohmann::json run_photos(int repeats, std::ostream& out) {
+  const CharucoBoardSpec board = tutorial_board();
+  const std::vector<Eigen::Vector3d> corners_in_board = charuco_corners_in_board(board);
+  const std::unique_ptr<CharucoMethod> waymark = waymark_charuco_method(board);
+  const std::unique_ptr<CharucoMethod> opencv =
+      opencv_charuco_method(board, OpenCvCorners::kCornerSubPix);
+
+  out << "## ChArUco corners on OpenCV's tutorial photos\n\n"
+         "OpenCV's ChArUco tutorial photos (opencv-doc, 640x480 JPEG) of its printed board, "
+         "charuco:5x7:40mm:20mm:aruco_6x6_250 (24 inner corners). No truth: waymark against "
+         "opencv interpolate + cornerSubPix on the corners both find (distance, median and p95), "
+         "waymark against cv::cornerSubPix started from its own corners (mean and largest; the "
+         "real-photo criterion is a mean of at most 0.1 px), and the RMS residual of a "
+         "homography fitted to each method's corners of the common ids, and to all of waymark's, "
+         "when there are 8 or more (it includes the lens's "
+         "distortion and the paper's curl). Photos with drawings over the board measure the "
+         "drawings as much as the print. Time: median per photo, single-threaded.\n\n"
+         "| photo | drawn over | waymark corners | opencv corners | only waymark | only opencv | "
+         "waymark to opencv median px | p95 px | waymark to its cornerSubPix mean px | max px | "
+         "homography RMS waymark px | opencv px | waymark, all its corners px | waymark ms | time "
+         "/ "
+         "opencv's |\n"
+         "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
+  nlohmann::json rows = nlohmann::json::array();
+  for (const MarkerPhoto& photo : charuco_board_photos()) {
+    const CharucoCorners ours = waymark->detect(photo.gray, repeats);
+    const CharucoCorners theirs = opencv->detect(photo.gray, repeats);
+    std::vector<int> common;
+    std::vector<double> to_opencv_px;
+    for (const auto& [id, px] : ours.px_by_id) {
+      const auto it = theirs.px_by_id.find(id);
+      if (it == theirs.px_by_id.end()) continue;
+      common.push_back(id);
+      to_opencv_px.push_back((px - it->second).norm());
+    }
+    const std::vector<double> to_subpix_px = distances_to_corner_subpix_px(photo.gray, ours);
+    double max_to_subpix_px = to_subpix_px.empty() ? NAN : 0.0;
+    for (double d : to_subpix_px) max_to_subpix_px = std::max(max_to_subpix_px, d);
+    const double ours_rms = homography_rms_px(ours, common, corners_in_board);
+    const double theirs_rms = homography_rms_px(theirs, common, corners_in_board);
+    const double ours_all_rms = homography_rms_px(ours, ids_of(ours), corners_in_board);
+    const double median_px = to_opencv_px.empty() ? NAN : median(to_opencv_px);
+    const double p95_px = quantile(to_opencv_px, 0.95);
+    const double mean_to_subpix_px = mean(to_subpix_px);
+    const double time_ratio = ours.ms / theirs.ms;
+    out << "| " << photo.name << " | " << (photo.drawn_over.empty() ? "nothing" : photo.drawn_over)
+        << " | " << ours.px_by_id.size() << " | " << theirs.px_by_id.size() << " | "
+        << id_list(ids_only_in(ours, theirs)) << " | " << id_list(ids_only_in(theirs, ours))
+        << " | " << fixed(median_px, 3) << " | " << fixed(p95_px, 3) << " | "
+        << fixed(mean_to_subpix_px, 3) << " | " << fixed(max_to_subpix_px, 3) << " | "
+        << fixed(ours_rms, 3) << " | " << fixed(theirs_rms, 3) << " | " << fixed(ours_all_rms, 3)
+        << " | " << fixed(ours.ms, 2) << " | " << fixed(time_ratio, 2) << " |\n";
+    rows.push_back({{"photo", photo.name},
+                    {"drawn_over", photo.drawn_over},
+                    {"waymark_ids", ids_of(ours)},
+                    {"opencv_ids", ids_of(theirs)},
+                    {"only_waymark_ids", ids_only_in(ours, theirs)},
+                    {"only_opencv_ids", ids_only_in(theirs, ours)},
+                    {"common_corners", common.size()},
+                    {"waymark_to_opencv_median_px", median_px},
+                    {"waymark_to_opencv_p95_px", p95_px},
+                    {"waymark_to_corner_subpix_mean_px", mean_to_subpix_px},
+                    {"waymark_to_corner_subpix_max_px", max_to_subpix_px},
+                    {"homography_rms_waymark_px", ours_rms},
+                    {"homography_rms_opencv_px", theirs_rms},
+                    {"homography_rms_waymark_all_corners_px", ours_all_rms},
+                    {"waymark_ms", ours.ms},
+                    {"opencv_ms", theirs.ms},
+                    {"time_ratio_to_opencv", time_ratio}});
+  }
+  out << "\n";
+  return rows;
+}
+
+}  // namespace waymark::bench
