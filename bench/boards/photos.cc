@@ -6,12 +6,14 @@
 #include <algorithm>
 #include <cmath>
 #include <memory>
-#include <set>
+#include <sstream>
 #include <vector>
 
 #include <opencv2/calib3d.hpp>
 
+#include <waymark/boards/board_detector.h>
 #include <waymark/boards/marker_board.h>
+#include <waymark/core/image_view.h>
 
 #include "charuco_methods.h"
 #include "charuco_photos.h"
@@ -51,30 +53,79 @@ std::vector<int> ids_only_in(const CharucoCorners& a, const CharucoCorners& b) {
   return ids;
 }
 
-// RMS distance from the corners to the least-squares homography board plane -> image fitted to
-// them (cv::findHomography, method 0: all points, refined on the reprojection error), over the
-// corners of `ids`; NaN for fewer than kMinHomographyCorners. A flat print through a pinhole
-// camera fits exactly, so what remains is localisation noise plus the lens's distortion and the
-// paper's curl, which no corner finder removes.
-double homography_rms_px(const CharucoCorners& corners, const std::vector<int>& ids,
-                         const std::vector<Eigen::Vector3d>& corners_in_board) {
-  if (static_cast<int>(ids.size()) < kMinHomographyCorners) return NAN;
+// The least-squares homography board plane -> image through the corners of `ids`
+// (cv::findHomography, method 0: all points, refined on the reprojection error); empty for
+// fewer than kMinHomographyCorners.
+cv::Mat image_from_board_of(const CharucoCorners& corners, const std::vector<int>& ids,
+                            const std::vector<Eigen::Vector3d>& corners_in_board) {
+  if (static_cast<int>(ids.size()) < kMinHomographyCorners) return {};
   std::vector<cv::Point2d> board_m, image_px;
   for (int id : ids) {
     board_m.emplace_back(corners_in_board[id].x(), corners_in_board[id].y());
     const Eigen::Vector2d& px = corners.px_by_id.at(id);
     image_px.emplace_back(px.x(), px.y());
   }
-  const cv::Mat image_from_board = cv::findHomography(board_m, image_px, 0);
+  return cv::findHomography(board_m, image_px, 0);
+}
+
+// RMS distance from the corners of `ids` to that homography, NaN without one. A flat print
+// through a pinhole camera fits exactly, so what remains is localisation noise plus the lens's
+// distortion and the paper's curl, which no corner finder removes.
+double homography_rms_px(const CharucoCorners& corners, const std::vector<int>& ids,
+                         const std::vector<Eigen::Vector3d>& corners_in_board) {
+  const cv::Mat image_from_board = image_from_board_of(corners, ids, corners_in_board);
   if (image_from_board.empty()) return NAN;
-  std::vector<cv::Point2d> predicted_px;
-  cv::perspectiveTransform(board_m, predicted_px, image_from_board);
   double sum_sq = 0;
-  for (std::size_t k = 0; k < ids.size(); ++k) {
-    const cv::Point2d d = predicted_px[k] - image_px[k];
+  for (int id : ids) {
+    std::vector<cv::Point2d> predicted_px;
+    cv::perspectiveTransform(
+        std::vector<cv::Point2d>{{corners_in_board[id].x(), corners_in_board[id].y()}},
+        predicted_px, image_from_board);
+    const Eigen::Vector2d& px = corners.px_by_id.at(id);
+    const cv::Point2d d = predicted_px[0] - cv::Point2d(px.x(), px.y());
     sum_sq += d.dot(d);
   }
   return std::sqrt(sum_sq / static_cast<double>(ids.size()));
+}
+
+// The board's geometry as the photo shows it: waymark's markers taken back to the board plane
+// through the homography of OpenCV's corners (which depend on the squares only), so their side
+// measures the printed marker against the square and their centres the ids' layout (a layout
+// off by a square puts them 40 mm away).
+struct BoardCheck {
+  int markers = 0;
+  double marker_side_m = NAN;            // mean over the markers' four sides
+  double largest_centre_offset_m = NAN;  // from the centre the layout gives each id
+};
+
+BoardCheck check_board(const cv::Mat& gray, const CharucoBoardSpec& board,
+                       const CharucoCorners& opencv,
+                       const std::vector<Eigen::Vector3d>& corners_in_board) {
+  BoardCheck check;
+  const cv::Mat image_from_board = image_from_board_of(opencv, ids_of(opencv), corners_in_board);
+  if (image_from_board.empty()) return check;
+  const cv::Mat board_from_image = image_from_board.inv();
+  double side_sum_m = 0;
+  check.largest_centre_offset_m = 0;
+  for (const BoardMarker& marker : BoardDetector(board).detect(view_of(gray)).markers) {
+    std::vector<cv::Point2d> image_px, board_m;
+    for (const Eigen::Vector2d& px : marker.detection.corners_px)
+      image_px.emplace_back(px.x(), px.y());
+    cv::perspectiveTransform(image_px, board_m, board_from_image);
+    cv::Point2d centre_m(0, 0), layout_centre_m(0, 0);
+    for (int k = 0; k < 4; ++k) {
+      side_sum_m += cv::norm(board_m[(k + 1) % 4] - board_m[k]);
+      centre_m += board_m[k] / 4;
+      layout_centre_m +=
+          cv::Point2d(marker.corners_in_board[k].x(), marker.corners_in_board[k].y()) / 4;
+    }
+    check.largest_centre_offset_m =
+        std::max(check.largest_centre_offset_m, cv::norm(centre_m - layout_centre_m));
+    ++check.markers;
+  }
+  if (check.markers == 0) return BoardCheck{};
+  check.marker_side_m = side_sum_m / (4.0 * check.markers);
+  return check;
 }
 
 // Distances from waymark's corners to cv::cornerSubPix started from them: the project's
@@ -138,6 +189,7 @@ nlohmann::json run_photos(int repeats, std::ostream& out) {
          "opencv's |\n"
          "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
   nlohmann::json rows = nlohmann::json::array();
+  std::ostringstream checks;
   for (const MarkerPhoto& photo : charuco_board_photos()) {
     const CharucoCorners ours = waymark->detect(photo.gray, repeats);
     const CharucoCorners theirs = opencv->detect(photo.gray, repeats);
@@ -159,6 +211,13 @@ nlohmann::json run_photos(int repeats, std::ostream& out) {
     const double p95_px = quantile(to_opencv_px, 0.95);
     const double mean_to_subpix_px = mean(to_subpix_px);
     const double time_ratio = ours.ms / theirs.ms;
+    const BoardCheck board_check = check_board(photo.gray, board, theirs, corners_in_board);
+    if (board_check.markers > 0) {
+      checks << "- " << photo.name << ": " << board_check.markers << " markers, side "
+             << fixed(1000 * board_check.marker_side_m, 2) << " mm ("
+             << fixed(1000 * board.marker_m, 2) << " mm in the tutorial's board), centres at most "
+             << fixed(1000 * board_check.largest_centre_offset_m, 2) << " mm from the layout's\n";
+    }
     out << "| " << photo.name << " | " << (photo.drawn_over.empty() ? "nothing" : photo.drawn_over)
         << " | " << ours.px_by_id.size() << " | " << theirs.px_by_id.size() << " | "
         << id_list(ids_only_in(ours, theirs)) << " | " << id_list(ids_only_in(theirs, ours))
@@ -166,25 +225,32 @@ nlohmann::json run_photos(int repeats, std::ostream& out) {
         << fixed(mean_to_subpix_px, 3) << " | " << fixed(max_to_subpix_px, 3) << " | "
         << fixed(ours_rms, 3) << " | " << fixed(theirs_rms, 3) << " | " << fixed(ours_all_rms, 3)
         << " | " << fixed(ours.ms, 2) << " | " << fixed(time_ratio, 2) << " |\n";
-    rows.push_back({{"photo", photo.name},
-                    {"drawn_over", photo.drawn_over},
-                    {"waymark_ids", ids_of(ours)},
-                    {"opencv_ids", ids_of(theirs)},
-                    {"only_waymark_ids", ids_only_in(ours, theirs)},
-                    {"only_opencv_ids", ids_only_in(theirs, ours)},
-                    {"common_corners", common.size()},
-                    {"waymark_to_opencv_median_px", median_px},
-                    {"waymark_to_opencv_p95_px", p95_px},
-                    {"waymark_to_corner_subpix_mean_px", mean_to_subpix_px},
-                    {"waymark_to_corner_subpix_max_px", max_to_subpix_px},
-                    {"homography_rms_waymark_px", ours_rms},
-                    {"homography_rms_opencv_px", theirs_rms},
-                    {"homography_rms_waymark_all_corners_px", ours_all_rms},
-                    {"waymark_ms", ours.ms},
-                    {"opencv_ms", theirs.ms},
-                    {"time_ratio_to_opencv", time_ratio}});
+    rows.push_back(
+        {{"photo", photo.name},
+         {"drawn_over", photo.drawn_over},
+         {"waymark_ids", ids_of(ours)},
+         {"opencv_ids", ids_of(theirs)},
+         {"only_waymark_ids", ids_only_in(ours, theirs)},
+         {"only_opencv_ids", ids_only_in(theirs, ours)},
+         {"common_corners", common.size()},
+         {"waymark_to_opencv_median_px", median_px},
+         {"waymark_to_opencv_p95_px", p95_px},
+         {"waymark_to_corner_subpix_mean_px", mean_to_subpix_px},
+         {"waymark_to_corner_subpix_max_px", max_to_subpix_px},
+         {"homography_rms_waymark_px", ours_rms},
+         {"homography_rms_opencv_px", theirs_rms},
+         {"homography_rms_waymark_all_corners_px", ours_all_rms},
+         {"waymark_ms", ours.ms},
+         {"opencv_ms", theirs.ms},
+         {"time_ratio_to_opencv", time_ratio},
+         {"board_check_markers", board_check.markers},
+         {"board_check_marker_side_m", board_check.marker_side_m},
+         {"board_check_marker_side_to_board", board_check.marker_side_m / board.marker_m},
+         {"board_check_largest_centre_offset_m", board_check.largest_centre_offset_m}});
   }
-  out << "\n";
+  out << "\nThe board as the photos show it: waymark's markers taken to the board plane through "
+         "the homography of OpenCV's corners (photos where OpenCV finds 8 or more):\n\n"
+      << checks.str() << "\n";
   return rows;
 }
 
