@@ -128,29 +128,23 @@ BoardCheck check_board(const cv::Mat& gray, const CharucoBoardSpec& board,
   return check;
 }
 
-// Distances from waymark's corners to cv::cornerSubPix started from them: the project's
-// criterion for real photos (mean at most 0.1 px, as for the checkerboard photos,
-// boards/checkerboard_detector_photos_test.cc).
-std::vector<double> distances_to_corner_subpix_px(const cv::Mat& gray,
-                                                  const CharucoCorners& corners) {
-  std::vector<cv::Point2f> start, refined;
+// cv::cornerSubPix started from the corners (the same ids), run as the peer runs it: waymark's
+// distance to it is the project's criterion for real photos (mean at most 0.1 px, as for the
+// checkerboard photos, boards/checkerboard_detector_photos_test.cc).
+CharucoCorners corner_subpix_from(const cv::Mat& gray, const CharucoCorners& corners) {
+  std::vector<cv::Point2f> refined;
   for (const auto& [id, px] : corners.px_by_id) {
-    start.emplace_back(static_cast<float>(px.x()), static_cast<float>(px.y()));
+    refined.emplace_back(static_cast<float>(px.x()), static_cast<float>(px.y()));
   }
-  std::vector<double> distances;
-  if (start.empty()) return distances;
-  refined = start;
+  CharucoCorners out;
+  if (refined.empty()) return out;
   opencv_corner_subpix(gray, refined);
-  for (std::size_t k = 0; k < start.size(); ++k)
-    distances.push_back(cv::norm(refined[k] - start[k]));
-  return distances;
-}
-
-double mean(const std::vector<double>& values) {
-  if (values.empty()) return NAN;
-  double sum = 0;
-  for (double v : values) sum += v;
-  return sum / static_cast<double>(values.size());
+  std::size_t k = 0;
+  for (const auto& [id, px] : corners.px_by_id) {
+    out.px_by_id[id] = Eigen::Vector2d(refined[k].x, refined[k].y);
+    ++k;
+  }
+  return out;
 }
 
 std::string id_list(const std::vector<int>& ids) {
@@ -178,16 +172,16 @@ nlohmann::json run_photos(int repeats, std::ostream& out) {
          "opencv interpolate + cornerSubPix on the corners both find (distance, median and p95), "
          "waymark against cv::cornerSubPix started from its own corners (mean and largest; the "
          "real-photo criterion is a mean of at most 0.1 px), and the RMS residual of a "
-         "homography fitted to each method's corners of the common ids, and to all of waymark's, "
-         "when there are 8 or more (it includes the lens's "
-         "distortion and the paper's curl). Photos with drawings over the board measure the "
-         "drawings as much as the print. Time: median per photo, single-threaded.\n\n"
+         "homography fitted to the corners of the ids both find, when there are 8 or more: "
+         "waymark's, OpenCV's, cornerSubPix's started from waymark's, and waymark's on all its "
+         "corners (the residual includes the lens's distortion and the paper's curl). Photos "
+         "with drawings over the board measure the drawings as much as the print. Time: median "
+         "per photo, single-threaded.\n\n"
          "| photo | drawn over | waymark corners | opencv corners | only waymark | only opencv | "
          "waymark to opencv median px | p95 px | waymark to its cornerSubPix mean px | max px | "
-         "homography RMS waymark px | opencv px | waymark, all its corners px | waymark ms | time "
-         "/ "
-         "opencv's |\n"
-         "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
+         "homography RMS waymark px | opencv px | cornerSubPix from waymark's px | waymark, all "
+         "its corners px | waymark ms | time / opencv's |\n"
+         "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
   nlohmann::json rows = nlohmann::json::array();
   std::ostringstream checks;
   for (const MarkerPhoto& photo : charuco_board_photos()) {
@@ -201,13 +195,18 @@ nlohmann::json run_photos(int repeats, std::ostream& out) {
       common.push_back(id);
       to_opencv_px.push_back((px - it->second).norm());
     }
-    const std::vector<double> to_subpix_px = distances_to_corner_subpix_px(photo.gray, ours);
+    const CharucoCorners ours_subpix = corner_subpix_from(photo.gray, ours);
+    std::vector<double> to_subpix_px;
+    for (const auto& [id, px] : ours.px_by_id) {
+      to_subpix_px.push_back((px - ours_subpix.px_by_id.at(id)).norm());
+    }
     double max_to_subpix_px = to_subpix_px.empty() ? NAN : 0.0;
     for (double d : to_subpix_px) max_to_subpix_px = std::max(max_to_subpix_px, d);
     const double ours_rms = homography_rms_px(ours, common, corners_in_board);
     const double theirs_rms = homography_rms_px(theirs, common, corners_in_board);
+    const double ours_subpix_rms = homography_rms_px(ours_subpix, common, corners_in_board);
     const double ours_all_rms = homography_rms_px(ours, ids_of(ours), corners_in_board);
-    const double median_px = to_opencv_px.empty() ? NAN : median(to_opencv_px);
+    const double median_px = median(to_opencv_px);
     const double p95_px = quantile(to_opencv_px, 0.95);
     const double mean_to_subpix_px = mean(to_subpix_px);
     const double time_ratio = ours.ms / theirs.ms;
@@ -223,8 +222,9 @@ nlohmann::json run_photos(int repeats, std::ostream& out) {
         << id_list(ids_only_in(ours, theirs)) << " | " << id_list(ids_only_in(theirs, ours))
         << " | " << fixed(median_px, 3) << " | " << fixed(p95_px, 3) << " | "
         << fixed(mean_to_subpix_px, 3) << " | " << fixed(max_to_subpix_px, 3) << " | "
-        << fixed(ours_rms, 3) << " | " << fixed(theirs_rms, 3) << " | " << fixed(ours_all_rms, 3)
-        << " | " << fixed(ours.ms, 2) << " | " << fixed(time_ratio, 2) << " |\n";
+        << fixed(ours_rms, 3) << " | " << fixed(theirs_rms, 3) << " | " << fixed(ours_subpix_rms, 3)
+        << " | " << fixed(ours_all_rms, 3) << " | " << fixed(ours.ms, 2) << " | "
+        << fixed(time_ratio, 2) << " |\n";
     rows.push_back(
         {{"photo", photo.name},
          {"drawn_over", photo.drawn_over},
@@ -239,6 +239,7 @@ nlohmann::json run_photos(int repeats, std::ostream& out) {
          {"waymark_to_corner_subpix_max_px", max_to_subpix_px},
          {"homography_rms_waymark_px", ours_rms},
          {"homography_rms_opencv_px", theirs_rms},
+         {"homography_rms_corner_subpix_from_waymark_px", ours_subpix_rms},
          {"homography_rms_waymark_all_corners_px", ours_all_rms},
          {"waymark_ms", ours.ms},
          {"opencv_ms", theirs.ms},

@@ -129,13 +129,6 @@ void score_joint(const std::optional<SheetPoseEstimate>& estimate, const Camera&
   tally.frames_all_found += estimate->markers.size() == 6;
 }
 
-double mean(const std::vector<double>& v) {
-  if (v.empty()) return std::nan("");
-  double sum = 0;
-  for (double x : v) sum += x;
-  return sum / static_cast<double>(v.size());
-}
-
 // One table row per method: mean of `errors` (a Tally member) per tilt and over all; the same
 // into `cells` under `key`.
 using TallyErrors = std::vector<double> Tally::*;
