@@ -1,7 +1,8 @@
 // Section 3: ChArUco corners on OpenCV's tutorial photos of its printed 5x7 board. No truth
 // exists there, so the section reports what can be measured without one: which corners each
 // method finds, how far waymark's are from OpenCV's and from cv::cornerSubPix started from them,
-// and how well a homography fits each method's corners.
+// how well a homography fits each method's corners, and the board's geometry as the photo shows
+// it.
 
 #include <algorithm>
 #include <cmath>
@@ -27,8 +28,9 @@ namespace {
 constexpr int kMinHomographyCorners = 8;
 
 // OpenCV's tutorial board as its tutorial creates it: CharucoBoard::create(5, 7, 0.04f, 0.02f,
-// DICT_6X6_250). The photos agree (bench/README.md): OpenCV finds markers 0..16 on choriginal
-// with every centre within 0.2 mm of this layout's through the homography of the corners.
+// DICT_6X6_250). The photos agree (check_board, bench/README.md): OpenCV finds all 24 corners of
+// this board on choriginal, and through their homography waymark's 17 markers measure 19.84 mm
+// with centres within 1.03 mm of this layout's.
 CharucoBoardSpec tutorial_board() {
   CharucoBoardSpec board;
   board.squares_x = 5;
