@@ -51,17 +51,17 @@ string(JSON ours_rms GET "${json}" photos 0 homography_rms_waymark_px)
 string(JSON theirs_rms GET "${json}" photos 0 homography_rms_opencv_px)
 string(JSON side GET "${json}" photos 0 board_check_marker_side_to_board)
 string(JSON centre_offset GET "${json}" photos 0 board_check_largest_centre_offset_m)
-# On the clean photo OpenCV finds all 24 corners and waymark 12 (the others fail its X-junction
-# test where the print's squares do not meet, bench/README.md). A board of the wrong squares
+# On the clean photo OpenCV and waymark find all 24 corners (waymark found 12 while its X-junction
+# test held the print's junctions, whose squares do not meet, to the thin-line rule). A board of the wrong squares
 # (7x5 instead of 5x7) still finds junctions, but under wrong ids: the homography through them
-# then misses by tens of pixels (37.6 px) where the right board leaves 0.15 (waymark) and 0.28
+# then misses by tens of pixels (37.6 px) where the right board leaves 0.16 (waymark) and 0.30
 # px (OpenCV). A half-pixel convention slip puts waymark's corners 0.5 px or more from OpenCV's
-# and from cornerSubPix's, where the photo gives 0.20 and 0.17 px; the criterion of 0.1 px to
+# and from cornerSubPix's, where the photo gives 0.21 and 0.20 px; the criterion of 0.1 px to
 # cornerSubPix is not met on this print (bench/README.md). The markers taken to the board plane
 # measure 19.8 mm, 0.99 of the board's 20 mm, and sit within about 1 mm of their layout's
 # centres: a wrong marker side in the board (26 mm: 0.76) or a layout off by a square (40 mm)
 # shows there.
-if(NOT name STREQUAL "choriginal.jpg" OR ours LESS 10 OR theirs LESS 20 OR NOT only_ours EQUAL 0
+if(NOT name STREQUAL "choriginal.jpg" OR ours LESS theirs OR theirs LESS 20 OR NOT only_ours EQUAL 0
    OR to_opencv GREATER 0.3 OR to_subpix GREATER 0.25 OR ours_rms GREATER 1
    OR theirs_rms GREATER 1 OR side LESS 0.9 OR side GREATER 1.1
    OR centre_offset GREATER 0.005)

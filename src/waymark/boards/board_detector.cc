@@ -159,7 +159,8 @@ BoardDetection BoardDetector::detect(const GrayImageView& image,
       continue;
     }
     const double ring_px = std::clamp(0.5 * clearance_px, 1.5, 8.0);
-    if (!internal::classify_x_junction(image, *refined, ring_px, options_.min_corner_contrast)) {
+    if (!internal::classify_x_junction_ring(image, *refined, ring_px,
+                                            options_.min_corner_contrast)) {
       continue;
     }
     point.px = *refined;

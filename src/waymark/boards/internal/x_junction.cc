@@ -197,4 +197,12 @@ std::optional<XJunction> classify_x_junction(const GrayImageView& image,
   return classify_ring(samples, sample_bilinear(image, centre.x(), centre.y()), min_contrast);
 }
 
+std::optional<XJunction> classify_x_junction_ring(const GrayImageView& image,
+                                                  const Eigen::Vector2d& centre, double radius_px,
+                                                  double min_contrast) {
+  RingSamples samples;
+  if (!sample_ring(image, centre, radius_px, &samples)) return std::nullopt;
+  return classify_ring(samples, ring_mean(samples), min_contrast);
+}
+
 }  // namespace waymark::internal

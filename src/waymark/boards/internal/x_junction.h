@@ -66,6 +66,16 @@ std::optional<XJunction> classify_x_junction(const GrayImageView& image,
                                              const Eigen::Vector2d& centre, double radius_px,
                                              double min_contrast);
 
+// The same tests without the centre's grey, for a point placed by other evidence (a ChArUco
+// corner predicted from its markers and refined): a printed board's black squares need not meet
+// at a point. On OpenCV's choriginal.jpg 12 of the 24 junctions have their squares' corners 1 to
+// 3 px apart with paper between, and their centre 0.36 to 0.51 of the contrast off the mid grey,
+// where the thin-line test allows kMaxCentreOffset (0.3). The ring's four transitions, its
+// half-turn symmetry and its contrast still refuse an occluded or out-of-board corner.
+std::optional<XJunction> classify_x_junction_ring(const GrayImageView& image,
+                                                  const Eigen::Vector2d& centre, double radius_px,
+                                                  double min_contrast);
+
 // The same ring's contrast (bright mean minus dark mean, grey levels) without the shape tests;
 // 0 when the ring leaves the image.
 double ring_contrast(const GrayImageView& image, const Eigen::Vector2d& centre, double radius_px);
