@@ -129,16 +129,13 @@ struct NormalTable {
   }
   // The CDF alone.
   double cdf_at(double z) const {
-    const double t = (z + kTableReach) * (kTableSteps / (2 * kTableReach));
+    const double t = table_position(z);
     if (t <= 0) return 0;
     if (t >= kTableSteps) return 1;
-    const int i = static_cast<int>(t);
-    const double f = t - i;
-    const std::size_t k = static_cast<std::size_t>(i);
-    return cdf[k] + f * (cdf[k + 1] - cdf[k]);
+    return interpolated(cdf, t);
   }
   void at(double z, double& cdf_out, double& pdf_out) const {
-    const double t = (z + kTableReach) * (kTableSteps / (2 * kTableReach));
+    const double t = table_position(z);
     if (t <= 0) {
       cdf_out = 0;
       pdf_out = 0;
@@ -149,11 +146,21 @@ struct NormalTable {
       pdf_out = 0;
       return;
     }
+    cdf_out = interpolated(cdf, t);
+    pdf_out = interpolated(pdf, t);
+  }
+
+ private:
+  // z's position in the tables, in steps from their first entry.
+  static double table_position(double z) {
+    return (z + kTableReach) * (kTableSteps / (2 * kTableReach));
+  }
+  // The table at position t, inside [0, kTableSteps), interpolated linearly.
+  static double interpolated(const std::array<double, kTableSteps + 2>& table, double t) {
     const int i = static_cast<int>(t);
     const double f = t - i;
     const std::size_t k = static_cast<std::size_t>(i);
-    cdf_out = cdf[k] + f * (cdf[k + 1] - cdf[k]);
-    pdf_out = pdf[k] + f * (pdf[k + 1] - pdf[k]);
+    return table[k] + f * (table[k + 1] - table[k]);
   }
 };
 
